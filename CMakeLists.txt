@@ -1,0 +1,76 @@
+cmake_minimum_required(VERSION 3.25)
+project(maglev VERSION 0.1.0 LANGUAGES C)
+
+option(MAGLEV_BUILD_TESTS "Build the test suite" ON)
+option(MAGLEV_BUILD_BENCH "Build the benchmarks" ON)
+option(MAGLEV_WERROR "Treat warnings as errors" OFF)
+option(MAGLEV_SANITIZE "Build with AddressSanitizer and UBSan" OFF)
+
+set(CMAKE_C_STANDARD 11)
+set(CMAKE_C_STANDARD_REQUIRED ON)
+set(CMAKE_C_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE RelWithDebInfo)
+endif()
+
+set(MAGLEV_WARNINGS -Wall -Wextra -Wpedantic -Wshadow -Wstrict-prototypes)
+if(MAGLEV_WERROR)
+  list(APPEND MAGLEV_WARNINGS -Werror)
+endif()
+if(MAGLEV_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+# dependencies (Debian packages, see README)
+find_path(SUNDIALS_INCLUDE_DIR cvode/cvode.h REQUIRED)
+foreach(lib sundials_cvode sundials_nvecserial sundials_sunlinsoldense sundials_sunlinsolband
+            sundials_sunmatrixdense sundials_sunmatrixband)
+  find_library(${lib}_LIB ${lib} REQUIRED)
+  list(APPEND SUNDIALS_LIBS ${${lib}_LIB})
+endforeach()
+find_path(YAML_INCLUDE_DIR yaml.h REQUIRED)
+find_library(YAML_LIB yaml REQUIRED)
+find_path(MATHEVAL_INCLUDE_DIR matheval.h REQUIRED)
+find_library(MATHEVAL_LIB matheval REQUIRED)
+find_path(LAPACKE_INCLUDE_DIR lapacke.h REQUIRED)
+find_library(LAPACKE_LIB lapacke REQUIRED)
+find_library(OPENBLAS_LIB openblas REQUIRED)
+find_path(FFTW_INCLUDE_DIR fftw3.h REQUIRED)
+find_library(FFTW_LIB fftw3 REQUIRED)
+find_library(M_LIB m REQUIRED)
+
+file(GLOB_RECURSE MAGLEV_SOURCES CONFIGURE_DEPENDS src/*.c)
+add_library(maglev ${MAGLEV_SOURCES})
+add_library(maglev::maglev ALIAS maglev)
+target_include_directories(maglev
+  PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>
+  PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src ${SUNDIALS_INCLUDE_DIR} ${YAML_INCLUDE_DIR}
+          ${MATHEVAL_INCLUDE_DIR} ${LAPACKE_INCLUDE_DIR} ${FFTW_INCLUDE_DIR})
+target_compile_options(maglev PRIVATE ${MAGLEV_WARNINGS})
+target_link_libraries(maglev PRIVATE ${SUNDIALS_LIBS} ${YAML_LIB} ${MATHEVAL_LIB}
+                      ${LAPACKE_LIB} ${OPENBLAS_LIB} ${FFTW_LIB} PUBLIC ${M_LIB})
+
+file(GLOB MAGLEV_CLI_SOURCES CONFIGURE_DEPENDS tools/maglev/*.c)
+add_executable(maglev_cli ${MAGLEV_CLI_SOURCES})
+set_target_properties(maglev_cli PROPERTIES OUTPUT_NAME maglev)
+target_include_directories(maglev_cli PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src ${CMAKE_CURRENT_SOURCE_DIR}/tools/maglev)
+target_compile_options(maglev_cli PRIVATE ${MAGLEV_WARNINGS})
+target_link_libraries(maglev_cli PRIVATE maglev)
+
+include(GNUInstallDirs)
+install(TARGETS maglev EXPORT maglevTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+        LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(TARGETS maglev_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(DIRECTORY include/maglev DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(EXPORT maglevTargets NAMESPACE maglev:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/maglev)
+configure_file(cmake/maglev.pc.in ${CMAKE_CURRENT_BINARY_DIR}/maglev.pc @ONLY)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/maglev.pc DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)
+
+if(MAGLEV_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(MAGLEV_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()

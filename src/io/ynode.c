@@ -1,0 +1,386 @@
+/* YAML document tree with source locations (libyaml event parser). */
+#include "io/ynode.h"
+
+#include <stdarg.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <yaml.h>
+
+static char* xstrdup(const char* s) {
+  size_t n = strlen(s) + 1;
+  char* d = malloc(n);
+  if (d) memcpy(d, s, n);
+  return d;
+}
+
+static mgYNode* node_new(mgtYKind kind, const char* file, const yaml_mark_t* mk) {
+  mgYNode* nd = calloc(1, sizeof(*nd));
+  if (!nd) return NULL;
+  nd->kind = kind;
+  nd->file = file;
+  nd->line = (int)mk->line + 1;
+  nd->col = (int)mk->column + 1;
+  return nd;
+}
+
+static void node_free(mgYNode* nd) {
+  if (!nd) return;
+  for (int i = 0; i < nd->n; i++) {
+    node_free(nd->item[i]);
+    if (nd->key) free(nd->key[i]);
+  }
+  free(nd->item);
+  free(nd->key);
+  free(nd->key_line);
+  free(nd->key_col);
+  free(nd->used);
+  free(nd->str);
+  free(nd);
+}
+
+/* append a child (and key, for maps) to a collection node */
+static int node_push(mgYNode* nd, mgYNode* child, char* key, int kl, int kc) {
+  int n = nd->n + 1;
+  mgYNode** it = realloc(nd->item, (size_t)n * sizeof(*it));
+  if (!it) return -1;
+  nd->item = it;
+  if (nd->kind == MG_YMAP) {
+    char** k = realloc(nd->key, (size_t)n * sizeof(*k));
+    if (!k) return -1;
+    nd->key = k;
+    int* l = realloc(nd->key_line, (size_t)n * sizeof(int));
+    if (!l) return -1;
+    nd->key_line = l;
+    int* c = realloc(nd->key_col, (size_t)n * sizeof(int));
+    if (!c) return -1;
+    nd->key_col = c;
+    unsigned char* u = realloc(nd->used, (size_t)n);
+    if (!u) return -1;
+    nd->used = u;
+    nd->key[n - 1] = key;
+    nd->key_line[n - 1] = kl;
+    nd->key_col[n - 1] = kc;
+    nd->used[n - 1] = 0;
+  }
+  nd->item[n - 1] = child;
+  nd->n = n;
+  return 0;
+}
+
+typedef struct {
+  yaml_parser_t parser;
+  const char* file;
+  char* err;
+  size_t errsz;
+} Ctx;
+
+static int parse_error(Ctx* c) {
+  const yaml_parser_t* p = &c->parser;
+  const yaml_mark_t* mk = p->problem_offset || p->problem_mark.line || p->problem_mark.column
+                              ? &p->problem_mark
+                              : &p->context_mark;
+  snprintf(c->err, c->errsz, "%s:%d:%d: YAML syntax error: %s%s%s", c->file,
+           (int)mk->line + 1, (int)mk->column + 1, p->problem ? p->problem : "unknown",
+           p->context ? " " : "", p->context ? p->context : "");
+  return -1;
+}
+
+/* parse the node whose first event is ev (already consumed) */
+static mgYNode* parse_node(Ctx* c, yaml_event_t* ev, int depth);
+
+static mgYNode* parse_collection(Ctx* c, mgYNode* nd, int depth) {
+  for (;;) {
+    yaml_event_t ev;
+    if (!yaml_parser_parse(&c->parser, &ev)) {
+      parse_error(c);
+      node_free(nd);
+      return NULL;
+    }
+    if (ev.type == YAML_SEQUENCE_END_EVENT || ev.type == YAML_MAPPING_END_EVENT) {
+      yaml_event_delete(&ev);
+      return nd;
+    }
+    char* key = NULL;
+    int kl = 0, kc = 0;
+    if (nd->kind == MG_YMAP) {
+      if (ev.type != YAML_SCALAR_EVENT) {
+        snprintf(c->err, c->errsz, "%s:%d:%d: mapping keys must be plain scalars", c->file,
+                 (int)ev.start_mark.line + 1, (int)ev.start_mark.column + 1);
+        yaml_event_delete(&ev);
+        node_free(nd);
+        return NULL;
+      }
+      key = xstrdup((const char*)ev.data.scalar.value);
+      kl = (int)ev.start_mark.line + 1;
+      kc = (int)ev.start_mark.column + 1;
+      for (int i = 0; i < nd->n; i++) {
+        if (strcmp(nd->key[i], key) == 0) {
+          snprintf(c->err, c->errsz, "%s:%d:%d: %s: duplicate key (first at line %d)", c->file,
+                   kl, kc, key, nd->key_line[i]);
+          free(key);
+          yaml_event_delete(&ev);
+          node_free(nd);
+          return NULL;
+        }
+      }
+      yaml_event_delete(&ev);
+      if (!yaml_parser_parse(&c->parser, &ev)) {
+        parse_error(c);
+        free(key);
+        node_free(nd);
+        return NULL;
+      }
+    }
+    mgYNode* child = parse_node(c, &ev, depth + 1);
+    if (!child) {
+      free(key);
+      node_free(nd);
+      return NULL;
+    }
+    if (node_push(nd, child, key, kl, kc)) {
+      snprintf(c->err, c->errsz, "%s: out of memory", c->file);
+      free(key);
+      node_free(child);
+      node_free(nd);
+      return NULL;
+    }
+  }
+}
+
+static mgYNode* parse_node(Ctx* c, yaml_event_t* ev, int depth) {
+  mgYNode* nd = NULL;
+  if (depth > 64) {
+    snprintf(c->err, c->errsz, "%s:%d:%d: nesting too deep", c->file,
+             (int)ev->start_mark.line + 1, (int)ev->start_mark.column + 1);
+    yaml_event_delete(ev);
+    return NULL;
+  }
+  switch (ev->type) {
+    case YAML_SCALAR_EVENT:
+      nd = node_new(MG_YSCALAR, c->file, &ev->start_mark);
+      if (nd) {
+        nd->str = xstrdup((const char*)ev->data.scalar.value);
+        nd->quoted = ev->data.scalar.style != YAML_PLAIN_SCALAR_STYLE;
+      }
+      yaml_event_delete(ev);
+      return nd;
+    case YAML_SEQUENCE_START_EVENT:
+      nd = node_new(MG_YSEQ, c->file, &ev->start_mark);
+      yaml_event_delete(ev);
+      return nd ? parse_collection(c, nd, depth) : NULL;
+    case YAML_MAPPING_START_EVENT:
+      nd = node_new(MG_YMAP, c->file, &ev->start_mark);
+      yaml_event_delete(ev);
+      return nd ? parse_collection(c, nd, depth) : NULL;
+    case YAML_ALIAS_EVENT:
+      snprintf(c->err, c->errsz,
+               "%s:%d:%d: YAML aliases are not supported (use parameters or repeat)", c->file,
+               (int)ev->start_mark.line + 1, (int)ev->start_mark.column + 1);
+      yaml_event_delete(ev);
+      return NULL;
+    default:
+      snprintf(c->err, c->errsz, "%s:%d:%d: unexpected YAML event", c->file,
+               (int)ev->start_mark.line + 1, (int)ev->start_mark.column + 1);
+      yaml_event_delete(ev);
+      return NULL;
+  }
+}
+
+mgYDoc* mg_ydoc_parse(const char* text, size_t len, const char* file, char* err,
+                      size_t errsz) {
+  mgYDoc* doc = calloc(1, sizeof(*doc));
+  if (!doc) return NULL;
+  doc->file = xstrdup(file);
+  Ctx c;
+  memset(&c, 0, sizeof(c));
+  c.file = doc->file;
+  c.err = err;
+  c.errsz = errsz;
+  if (!yaml_parser_initialize(&c.parser)) {
+    snprintf(err, errsz, "%s: cannot initialise YAML parser", file);
+    mg_ydoc_free(doc);
+    return NULL;
+  }
+  yaml_parser_set_input_string(&c.parser, (const unsigned char*)text, len);
+  int ok = 1;
+  for (;;) {
+    yaml_event_t ev;
+    if (!yaml_parser_parse(&c.parser, &ev)) {
+      parse_error(&c);
+      ok = 0;
+      break;
+    }
+    yaml_event_type_t t = ev.type;
+    if (t == YAML_STREAM_END_EVENT) {
+      yaml_event_delete(&ev);
+      break;
+    }
+    if (t == YAML_SCALAR_EVENT || t == YAML_SEQUENCE_START_EVENT ||
+        t == YAML_MAPPING_START_EVENT || t == YAML_ALIAS_EVENT) {
+      if (doc->root) {
+        snprintf(err, errsz, "%s:%d:%d: only one YAML document per file", file,
+                 (int)ev.start_mark.line + 1, (int)ev.start_mark.column + 1);
+        yaml_event_delete(&ev);
+        ok = 0;
+        break;
+      }
+      doc->root = parse_node(&c, &ev, 0);
+      if (!doc->root) {
+        ok = 0;
+        break;
+      }
+      continue;
+    }
+    yaml_event_delete(&ev);
+  }
+  yaml_parser_delete(&c.parser);
+  if (!ok) {
+    mg_ydoc_free(doc);
+    return NULL;
+  }
+  if (!doc->root) {
+    yaml_mark_t mk = {0, 0, 0};
+    doc->root = node_new(MG_YMAP, doc->file, &mk);
+  }
+  return doc;
+}
+
+mgYDoc* mg_ydoc_load(const char* path, char* err, size_t errsz) {
+  FILE* f = fopen(path, "rb");
+  if (!f) {
+    snprintf(err, errsz, "%s: cannot open file", path);
+    return NULL;
+  }
+  size_t cap = 1 << 16, len = 0;
+  char* buf = malloc(cap);
+  while (buf) {
+    size_t r = fread(buf + len, 1, cap - len, f);
+    len += r;
+    if (len < cap) break;
+    cap *= 2;
+    char* nb = realloc(buf, cap);
+    if (!nb) {
+      free(buf);
+      buf = NULL;
+    }
+    buf = nb;
+  }
+  int rerr = ferror(f);
+  fclose(f);
+  if (!buf || rerr) {
+    free(buf);
+    snprintf(err, errsz, "%s: cannot read file", path);
+    return NULL;
+  }
+  mgYDoc* doc = mg_ydoc_parse(buf, len, path, err, errsz);
+  free(buf);
+  return doc;
+}
+
+void mg_ydoc_free(mgYDoc* doc) {
+  if (!doc) return;
+  node_free(doc->root);
+  free(doc->file);
+  free(doc);
+}
+
+int mg_ymap_find(const mgYNode* map, const char* key) {
+  if (!map || map->kind != MG_YMAP) return -1;
+  for (int i = 0; i < map->n; i++)
+    if (strcmp(map->key[i], key) == 0) return i;
+  return -1;
+}
+
+mgYNode* mg_ymap_get(mgYNode* map, const char* key) {
+  int i = mg_ymap_find(map, key);
+  if (i < 0) return NULL;
+  map->used[i] = 1;
+  return map->item[i];
+}
+
+/* Levenshtein distance, bounded strings */
+static int edit_distance(const char* a, const char* b) {
+  size_t la = strlen(a), lb = strlen(b);
+  if (la > 63 || lb > 63) return 99;
+  int d[64][64];
+  for (size_t i = 0; i <= la; i++) d[i][0] = (int)i;
+  for (size_t j = 0; j <= lb; j++) d[0][j] = (int)j;
+  for (size_t i = 1; i <= la; i++)
+    for (size_t j = 1; j <= lb; j++) {
+      int cost = a[i - 1] == b[j - 1] ? 0 : 1;
+      int v = d[i - 1][j] + 1;
+      if (d[i][j - 1] + 1 < v) v = d[i][j - 1] + 1;
+      if (d[i - 1][j - 1] + cost < v) v = d[i - 1][j - 1] + cost;
+      d[i][j] = v;
+    }
+  return d[la][lb];
+}
+
+const char* mg_did_you_mean(const char* word, const char* const* list) {
+  const char* best = NULL;
+  int bd = 4;
+  for (int i = 0; list && list[i]; i++) {
+    int dd = edit_distance(word, list[i]);
+    if (dd < bd) {
+      bd = dd;
+      best = list[i];
+    }
+  }
+  size_t wl = strlen(word);
+  if (best && bd * 2 > (int)wl + 1 && wl < 4) return NULL; /* too far for short words */
+  return best;
+}
+
+int mg_ymap_check_keys(const mgYNode* map, const char* const* allowed, const char* context,
+                       char* err, size_t errsz) {
+  if (!map || map->kind != MG_YMAP) return 0;
+  for (int i = 0; i < map->n; i++) {
+    int ok = 0;
+    for (int j = 0; allowed[j]; j++)
+      if (strcmp(map->key[i], allowed[j]) == 0) ok = 1;
+    if (ok) continue;
+    const char* s = mg_did_you_mean(map->key[i], allowed);
+    if (s)
+      snprintf(err, errsz, "%s:%d:%d: %s: unknown key in %s (did you mean '%s'?)", map->file,
+               map->key_line[i], map->key_col[i], map->key[i], context, s);
+    else
+      snprintf(err, errsz, "%s:%d:%d: %s: unknown key in %s", map->file, map->key_line[i],
+               map->key_col[i], map->key[i], context);
+    return -1;
+  }
+  return 0;
+}
+
+int mg_yerr(const mgYNode* node, const char* key, char* err, size_t errsz, const char* fmt,
+            ...) {
+  char msg[768];
+  va_list ap;
+  va_start(ap, fmt);
+  vsnprintf(msg, sizeof(msg), fmt, ap);
+  va_end(ap);
+  if (node)
+    snprintf(err, errsz, "%s:%d:%d: %s: %s", node->file, node->line, node->col,
+             key ? key : "value", msg);
+  else
+    snprintf(err, errsz, "%s: %s", key ? key : "value", msg);
+  return -1;
+}
+
+int mg_yerr_key(const mgYNode* map, const char* key, char* err, size_t errsz, const char* fmt,
+                ...) {
+  char msg[768];
+  va_list ap;
+  va_start(ap, fmt);
+  vsnprintf(msg, sizeof(msg), fmt, ap);
+  va_end(ap);
+  int i = mg_ymap_find(map, key);
+  if (i >= 0)
+    snprintf(err, errsz, "%s:%d:%d: %s: %s", map->file, map->key_line[i], map->key_col[i], key,
+             msg);
+  else if (map)
+    snprintf(err, errsz, "%s:%d:%d: %s: %s", map->file, map->line, map->col, key, msg);
+  else
+    snprintf(err, errsz, "%s: %s", key, msg);
+  return -1;
+}

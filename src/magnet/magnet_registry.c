@@ -1,0 +1,37 @@
+/* Registry of magnet models (type objects, magnet.h). */
+#include <string.h>
+
+#include "maglev/magnet.h"
+
+extern const mgMagnetType mg_magnet_spring_damper;
+extern const mgMagnetType mg_magnet_single_pole;
+
+static const mgMagnetType* const registry[] = {
+    &mg_magnet_spring_damper,
+    &mg_magnet_single_pole,
+};
+#define NREG ((int)(sizeof(registry) / sizeof(registry[0])))
+
+static const char* names[NREG + 1];
+
+int mg_magnet_type_count(void) { return NREG; }
+
+const mgMagnetType* mg_magnet_type_get(int k) { return k >= 0 && k < NREG ? registry[k] : NULL; }
+
+const mgMagnetType* mg_magnet_type_find(const char* name) {
+  for (int i = 0; i < NREG; i++)
+    if (strcmp(registry[i]->name, name) == 0) return registry[i];
+  return NULL;
+}
+
+const char* const* mg_magnet_type_names(void) {
+  for (int i = 0; i < NREG; i++) names[i] = registry[i]->name;
+  names[NREG] = NULL;
+  return names;
+}
+
+int mg_magnet_param_index(const mgMagnetType* type, const char* key) {
+  for (int i = 0; i < type->nparam; i++)
+    if (strcmp(type->param[i].key, key) == 0) return i;
+  return -1;
+}
