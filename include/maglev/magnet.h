@@ -56,6 +56,8 @@ typedef struct mgMagnetType {
   int nparam;
   const mgMagnetParam* param;
   int min_points, max_points; /* allowed number of force points per unit */
+  int has_lateral;        /* 1: the model produces lateral forces (fl) */
+  int uses_accel;         /* 1: deriv() uses the measured acceleration */
   /* Cross-parameter checks after defaults; 0 ok, else -1 with msg and the index
    * of the offending parameter in *bad (-1: S0/F0/general). */
   int (*validate)(const mgSpecMagnet* mag, int* bad, char* msg, size_t msgsz);

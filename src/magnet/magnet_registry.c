@@ -5,10 +5,18 @@
 
 extern const mgMagnetType mg_magnet_spring_damper;
 extern const mgMagnetType mg_magnet_single_pole;
+extern const mgMagnetType mg_magnet_linear_ems;
+extern const mgMagnetType mg_magnet_u_shaped_a;
+extern const mgMagnetType mg_magnet_u_shaped_b;
+extern const mgMagnetType mg_magnet_sc_hybrid;
 
 static const mgMagnetType* const registry[] = {
     &mg_magnet_spring_damper,
     &mg_magnet_single_pole,
+    &mg_magnet_linear_ems,
+    &mg_magnet_u_shaped_a,
+    &mg_magnet_u_shaped_b,
+    &mg_magnet_sc_hybrid,
 };
 #define NREG ((int)(sizeof(registry) / sizeof(registry[0])))
 

@@ -1,0 +1,46 @@
+/* maglev: time simulation with SUNDIALS CVODE. */
+#ifndef MAGLEV_SIM_H
+#define MAGLEV_SIM_H
+
+#include <stddef.h>
+
+#include "maglev/model.h"
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+/* Called at every output sample after mg_eval at that time; return non-zero to stop. */
+typedef int (*mgOutputFn)(const mgModel* m, const mgData* d, void* ctx);
+
+/* Solver statistics of a run. */
+typedef struct mgSimStats {
+  long steps, rhs_evals, jac_evals, lin_setups, err_fails, nonlin_iters, nonlin_fails;
+  long roots;
+  double last_step;       /* s */
+  double t_end;           /* s, time reached */
+  long samples;           /* output rows written */
+} mgSimStats;
+
+/* Run options (mg_sim_options_default gives the model's scenario values). */
+typedef struct mgSimOptions {
+  double t0, t1;          /* s, interval */
+  double rate;            /* Hz, output sample rate */
+  double stop_kinetic;    /* J, 0 = off */
+  double stop_min_time;   /* s */
+  int stop_on_gap;        /* stop with MG_ERR_LEVITATION when a gap leaves [0, 2 S0] */
+} mgSimOptions;
+
+/* Default options from the model's scenario. */
+mgSimOptions mg_sim_options_default(const mgModel* m);
+
+/* Integrate from the data's current state. Calls out() at t0 and every
+ * 1/rate. Returns MG_OK, MG_STOP_KINETIC, or a negative status; on failure
+ * msg holds "t = ...: element: cause". */
+int mg_simulate(const mgModel* m, mgData* d, const mgSimOptions* opt, mgOutputFn out, void* ctx,
+                mgSimStats* stats, char* msg, size_t msgsz);
+
+#ifdef __cplusplus
+}
+#endif
+#endif

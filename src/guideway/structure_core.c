@@ -1,0 +1,227 @@
+/* Guideway structures: spec defaults, compilation dispatch and the public
+ * per-step functions (clipping, averaging, output points). */
+#include <lapacke.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "guideway/structure_impl.h"
+#include "maglev/status.h"
+
+void mg_struct_spec_default(mgStructSpec* spec) {
+  memset(spec, 0, sizeof(*spec));
+  spec->kind = MG_STRUCT_MODAL_SPANS;
+  snprintf(spec->name, sizeof(spec->name), "structure");
+  spec->element_length = 2.0;
+  spec->damping.zeta[0] = spec->damping.zeta[1] = 0.03;  // seed 000 sec. 3.1
+  spec->pivot_tol = 1e-9;
+  spec->nline = 1;
+  snprintf(spec->line[0].name, sizeof(spec->line[0].name), "main");
+}
+
+int mg_struct_spec_span_supports(mgStructSpec* spec) {
+  if (spec->nspan + 1 + spec->nsup > MG_STRUCT_MAXSUP) return MG_ERR_INPUT;
+  double x = 0.0;
+  for (int i = 0; i <= spec->nspan; i++) {
+    mgStructSupport* s = &spec->sup[spec->nsup++];
+    memset(s, 0, sizeof(*s));
+    s->x = x;
+    s->fix = i == 0 ? MG_SUPPORT_PINNED : MG_SUPPORT_ROLLER;
+    if (i < spec->nspan) x += spec->span[i].length;
+  }
+  return MG_OK;
+}
+
+void mg_struct_free(mgStructure* st) {
+  if (!st) return;
+  free(st->M);
+  free(st->dofname);
+  free(st->omega);
+  free(st->modekind);
+  free(st->node_x);
+  free(st->eq);
+  free(st->phi);
+  free(st);
+}
+
+int mg_struct_compile(const mgStructSpec* spec, mgStructure** out, char* err, size_t errsz) {
+  *out = NULL;
+  if (err && errsz) err[0] = 0;
+  if (spec->nspan < 1 || spec->nspan > MG_STRUCT_MAXSPAN) {
+    snprintf(err, errsz, "spans: need 1 to %d spans, got %d", MG_STRUCT_MAXSPAN, spec->nspan);
+    return MG_ERR_INPUT;
+  }
+  double length = 0.0;
+  for (int i = 0; i < spec->nspan; i++) {
+    double L = spec->span[i].length;
+    if (!(L > 0) || !isfinite(L)) {
+      snprintf(err, errsz, "spans[%d]: span length must be positive, got %g m", i, L);
+      return MG_ERR_INPUT;
+    }
+    length += L;
+  }
+  if (spec->nline < 1 || spec->nline > MG_STRUCT_MAXLINE) {
+    snprintf(err, errsz, "lines: need 1 to %d lines, got %d", MG_STRUCT_MAXLINE, spec->nline);
+    return MG_ERR_INPUT;
+  }
+  if (spec->nout < 0 || spec->nout > MG_STRUCT_MAXOUT) {
+    snprintf(err, errsz, "outputs: at most %d output points", MG_STRUCT_MAXOUT);
+    return MG_ERR_INPUT;
+  }
+  for (int k = 0; k < spec->nout; k++) {
+    const mgStructOutput* o = &spec->out[k];
+    if (o->line < 0 || o->line >= spec->nline || !(o->s >= 0 && o->s <= length)) {
+      snprintf(err, errsz, "outputs: point '%s' (line %d, s = %g m) outside the structure (0..%g m)",
+               o->name, o->line, o->s, length);
+      return MG_ERR_INPUT;
+    }
+  }
+  mgStructure* st = calloc(1, sizeof(*st));
+  if (!st) return MG_ERR_MEMORY;
+  st->kind = spec->kind;
+  memcpy(st->name, spec->name, sizeof(st->name));
+  st->name[MG_STRUCT_NAMELEN - 1] = 0;
+  st->length = length;
+  st->nline = spec->nline;
+  memcpy(st->line, spec->line, sizeof(st->line));
+  st->nout = spec->nout;
+  memcpy(st->out, spec->out, sizeof(st->out));
+  int rc;
+  if (spec->kind == MG_STRUCT_MODAL_SPANS) {
+    st->type = &mg_struct_type_modal;
+    rc = mg_struct_compile_modal(spec, st, err, errsz);
+  } else if (spec->kind == MG_STRUCT_FE_GIRDER) {
+    st->type = &mg_struct_type_fe;
+    rc = mg_struct_compile_fe(spec, st, err, errsz);
+  } else {
+    snprintf(err, errsz, "type: unknown structure kind %d", (int)spec->kind);
+    rc = MG_ERR_INPUT;
+  }
+  if (rc) {
+    mg_struct_free(st);
+    return rc;
+  }
+  *out = st;
+  return MG_OK;
+}
+
+const char* mg_struct_type_name(const mgStructure* st) { return st->type->name; }
+int mg_struct_ndof(const mgStructure* st) { return st->ndof; }
+const char* mg_struct_dof_name(const mgStructure* st, int i) {
+  return (i >= 0 && i < st->ndof) ? st->dofname[i] : NULL;
+}
+void mg_struct_system(const mgStructure* st, mgBandSystem* sys) {
+  sys->n = st->ndof;
+  sys->kd = st->kd;
+  sys->ldab = st->ldab;
+  sys->M = st->M;
+  sys->C = st->C;
+  sys->K = st->K;
+}
+double mg_struct_length(const mgStructure* st) { return st->length; }
+int mg_struct_nline(const mgStructure* st) { return st->nline; }
+int mg_struct_line_find(const mgStructure* st, const char* name) {
+  for (int i = 0; i < st->nline; i++)
+    if (strcmp(st->line[i].name, name) == 0) return i;
+  return -1;
+}
+void mg_struct_rayleigh(const mgStructure* st, double* alpha, double* beta) {
+  if (alpha) *alpha = st->alpha;
+  if (beta) *beta = st->beta;
+}
+int mg_struct_nfreq(const mgStructure* st) { return st->nfreq; }
+double mg_struct_omega(const mgStructure* st, int i, mgtModeKind* kind) {
+  if (i < 0 || i >= st->nfreq) return NAN;
+  if (kind) *kind = (mgtModeKind)st->modekind[i];
+  return st->omega[i];
+}
+
+int mg_struct_load(const mgStructure* st, int line, double s, double len, double Fz, double Fy,
+                   double* f) {
+  if (line < 0 || line >= st->nline || !(len >= 0) || !isfinite(s)) return MG_ERR_INPUT;
+  if (len == 0.0) {
+    if (s >= 0.0 && s <= st->length) st->type->load_point(st, line, s, Fz, Fy, f);
+    return MG_OK;
+  }
+  // seed 001 eq. (26): uniform over the magnet length; the part beyond the
+  // structure ends rests on rigid ground and carries no load here
+  double x1 = s - 0.5 * len, x2 = s + 0.5 * len;
+  if (x1 < 0.0) x1 = 0.0;
+  if (x2 > st->length) x2 = st->length;
+  if (x2 > x1) st->type->load_uniform(st, line, x1, x2, Fz / len, Fy / len, f);
+  return MG_OK;
+}
+
+/* point sample with the rigid ground (0) outside the structure */
+static void sample_point(const mgStructure* st, int line, double x, const double* Y, double z[3],
+                         double y[3]) {
+  if (x < 0.0 || x > st->length) {
+    z[0] = z[1] = z[2] = y[0] = y[1] = y[2] = 0.0;
+    return;
+  }
+  st->type->point(st, line, x, Y, z, y);
+}
+
+int mg_struct_sample(const mgStructure* st, int line, double s, double len, const double* Y,
+                     double z[3], double y[3]) {
+  if (line < 0 || line >= st->nline || !(len >= 0) || !isfinite(s)) return MG_ERR_INPUT;
+  double zz[3], yy[3];
+  if (len == 0.0) {
+    sample_point(st, line, s, Y, zz, yy);
+  } else {
+    // seed 001 eq. (38): deflection averaged over the magnet length; the
+    // derivatives of the average are end differences (Leibniz rule)
+    double h = 0.5 * len, za[3], ya[3], zb[3], yb[3];
+    double x1 = s - h, x2 = s + h, iz = 0.0, iy = 0.0;
+    if (x1 < 0.0) x1 = 0.0;
+    if (x2 > st->length) x2 = st->length;
+    if (x2 > x1) st->type->integral(st, line, x1, x2, Y, &iz, &iy);
+    sample_point(st, line, s - h, Y, za, ya);
+    sample_point(st, line, s + h, Y, zb, yb);
+    zz[0] = iz / len;
+    yy[0] = iy / len;
+    zz[1] = (zb[0] - za[0]) / len;
+    yy[1] = (yb[0] - ya[0]) / len;
+    zz[2] = (zb[1] - za[1]) / len;
+    yy[2] = (yb[1] - ya[1]) / len;
+  }
+  if (z) memcpy(z, zz, sizeof(zz));
+  if (y) memcpy(y, yy, sizeof(yy));
+  return MG_OK;
+}
+
+int mg_struct_nout(const mgStructure* st) { return st->nout; }
+int mg_struct_output_find(const mgStructure* st, const char* name) {
+  for (int k = 0; k < st->nout; k++)
+    if (strcmp(st->out[k].name, name) == 0) return k;
+  return -1;
+}
+const char* mg_struct_output_name(const mgStructure* st, int k) {
+  return (k >= 0 && k < st->nout) ? st->out[k].name : NULL;
+}
+
+int mg_struct_output_eval(const mgStructure* st, int k, const double* Y, const double* V,
+                          const double* A, double out[6]) {
+  if (k < 0 || k >= st->nout) return MG_ERR_INPUT;
+  const mgStructOutput* o = &st->out[k];
+  const double* v[3] = {Y, V, A};
+  for (int i = 0; i < 3; i++) {
+    double z[3] = {0, 0, 0}, y[3] = {0, 0, 0};
+    if (v[i]) mg_struct_sample(st, o->line, o->s, 0.0, v[i], z, y);
+    out[2 * i] = z[0];
+    out[2 * i + 1] = y[0];
+  }
+  return MG_OK;
+}
+
+size_t mg_struct_static_work(const mgStructure* st) { return (size_t)st->ldab * (size_t)st->ndof; }
+
+int mg_struct_static_solve(const mgStructure* st, double* f, double* work) {
+  memcpy(work, st->K, mg_struct_static_work(st) * sizeof(double));
+  lapack_int info = LAPACKE_dpbtrf(LAPACK_COL_MAJOR, 'U', st->ndof, st->kd, work, st->ldab);
+  if (info > 0) return MG_ERR_SINGULAR;
+  if (info < 0) return MG_ERR_LAPACK;
+  info = LAPACKE_dpbtrs(LAPACK_COL_MAJOR, 'U', st->ndof, st->kd, 1, work, st->ldab, f, st->ndof);
+  return info == 0 ? MG_OK : MG_ERR_LAPACK;
+}

@@ -1,0 +1,144 @@
+/* Simply supported spans by modal superposition (seed 001 sec. 2.3).
+ *
+ * Span k (start x0, length L) deflects as w(x,t) = sum_j b_j(t) sin(j pi xi),
+ * xi = (x - x0)/L (eq. 34). Multiplying eq. (36) by gamma L / 2 gives the
+ * diagonal system with generalised mass gamma L/2, stiffness
+ * EI (j pi/L)^4 L/2, damping c L/2 (or 2 zeta omega_j gamma L/2) and
+ * generalised force Q_j = int f sin(j pi xi) dx, evaluated analytically for
+ * point and uniform (staircase) loads. */
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "guideway/structure_impl.h"
+#include "maglev/status.h"
+
+/* span containing x (left-closed; the last span also takes x = length) */
+static int span_of(const mgStructure* st, double x) {
+  int lo = 0, hi = st->nspan - 1;
+  while (lo < hi) {
+    int mid = (lo + hi + 1) / 2;
+    if (x >= st->span_x0[mid])
+      lo = mid;
+    else
+      hi = mid - 1;
+  }
+  return lo;
+}
+
+static void modal_point(const mgStructure* st, int line, double x, const double* Y, double z[3],
+                        double y[3]) {
+  (void)line;
+  int k = span_of(st, x);
+  double L = st->span_L[k], xi = (x - st->span_x0[k]) / L;
+  const double* b = Y + st->span_off[k];
+  double w = 0, w1 = 0, w2 = 0;
+  for (int j = 1; j <= st->span_nm[k]; j++) {
+    double kj = j * M_PI / L, sn = sin(j * M_PI * xi), cs = cos(j * M_PI * xi);
+    w += b[j - 1] * sn;
+    w1 += b[j - 1] * kj * cs;
+    w2 -= b[j - 1] * kj * kj * sn;
+  }
+  z[0] = w, z[1] = w1, z[2] = w2;
+  y[0] = y[1] = y[2] = 0.0;
+}
+
+static void modal_integral(const mgStructure* st, int line, double x1, double x2,
+                           const double* Y, double* iz, double* iy) {
+  (void)line;
+  double sum = 0.0;
+  for (int k = span_of(st, x1); k < st->nspan && st->span_x0[k] < x2; k++) {
+    double L = st->span_L[k], a = x1 > st->span_x0[k] ? x1 : st->span_x0[k];
+    double bnd = x2 < st->span_x0[k + 1] ? x2 : st->span_x0[k + 1];
+    if (bnd <= a) continue;
+    double xa = (a - st->span_x0[k]) / L, xb = (bnd - st->span_x0[k]) / L;
+    const double* b = Y + st->span_off[k];
+    for (int j = 1; j <= st->span_nm[k]; j++)
+      sum += b[j - 1] * L / (j * M_PI) * (cos(j * M_PI * xa) - cos(j * M_PI * xb));
+  }
+  *iz = sum;
+  *iy = 0.0;
+}
+
+static void modal_load_point(const mgStructure* st, int line, double x, double Fz, double Fy,
+                             double* f) {
+  (void)line, (void)Fy;
+  int k = span_of(st, x);
+  double xi = (x - st->span_x0[k]) / st->span_L[k];
+  double* q = f + st->span_off[k];
+  for (int j = 1; j <= st->span_nm[k]; j++) q[j - 1] += Fz * sin(j * M_PI * xi);
+}
+
+/* eqs. (35)-(36): int_{x1}^{x2} q sin(j pi xi) dx, split at the supports */
+static void modal_load_uniform(const mgStructure* st, int line, double x1, double x2, double qz,
+                               double qy, double* f) {
+  (void)line, (void)qy;
+  for (int k = span_of(st, x1); k < st->nspan && st->span_x0[k] < x2; k++) {
+    double L = st->span_L[k], a = x1 > st->span_x0[k] ? x1 : st->span_x0[k];
+    double bnd = x2 < st->span_x0[k + 1] ? x2 : st->span_x0[k + 1];
+    if (bnd <= a) continue;
+    double xa = (a - st->span_x0[k]) / L, xb = (bnd - st->span_x0[k]) / L;
+    double* q = f + st->span_off[k];
+    for (int j = 1; j <= st->span_nm[k]; j++)
+      q[j - 1] += qz * L / (j * M_PI) * (cos(j * M_PI * xa) - cos(j * M_PI * xb));
+  }
+}
+
+const mgStructType mg_struct_type_modal = {"modal_spans", modal_point, modal_integral,
+                                           modal_load_point, modal_load_uniform};
+
+static int cmp_freq(const void* a, const void* b) {
+  double x = *(const double*)a, y = *(const double*)b;
+  return (x > y) - (x < y);
+}
+
+int mg_struct_compile_modal(const mgStructSpec* spec, mgStructure* st, char* err, size_t errsz) {
+  int n = 0;
+  st->nspan = spec->nspan;
+  st->span_x0[0] = 0.0;
+  for (int k = 0; k < spec->nspan; k++) {
+    const mgStructSpan* sp = &spec->span[k];
+    if (!(sp->EI > 0) || !(sp->mass > 0) || sp->nmodes < 1 || !(sp->c >= 0) || !(sp->zeta >= 0)) {
+      snprintf(err, errsz,
+               "spans[%d]: need EI > 0, mass > 0, modes >= 1, c >= 0, zeta >= 0 (got EI = %g, "
+               "mass = %g, modes = %d, c = %g, zeta = %g)",
+               k, sp->EI, sp->mass, sp->nmodes, sp->c, sp->zeta);
+      return MG_ERR_INPUT;
+    }
+    st->span_L[k] = sp->length;
+    st->span_nm[k] = sp->nmodes;
+    st->span_off[k] = n;
+    st->span_x0[k + 1] = st->span_x0[k] + sp->length;
+    n += sp->nmodes;
+  }
+  st->ndof = n;
+  st->kd = 0;
+  st->ldab = 1;
+  st->M = calloc(3 * (size_t)n, sizeof(double));
+  st->dofname = calloc((size_t)n, sizeof(mgDofName));
+  st->omega = calloc((size_t)n, sizeof(double));
+  st->modekind = calloc((size_t)n, sizeof(int));
+  if (!st->M || !st->dofname || !st->omega || !st->modekind) return MG_ERR_MEMORY;
+  st->C = st->M + n;
+  st->K = st->M + 2 * n;
+  for (int k = 0; k < spec->nspan; k++) {
+    const mgStructSpan* sp = &spec->span[k];
+    double L = sp->length;
+    for (int j = 1; j <= sp->nmodes; j++) {
+      int i = st->span_off[k] + j - 1;
+      double kj = j * M_PI / L;
+      double m = 0.5 * sp->mass * L, kk = 0.5 * sp->EI * kj * kj * kj * kj * L;
+      double w = sqrt(kk / m);
+      st->M[i] = m;
+      st->K[i] = kk;
+      st->C[i] = sp->c > 0 ? 0.5 * sp->c * L : 2.0 * sp->zeta * w * m;
+      st->omega[i] = w;
+      st->modekind[i] = MG_MODE_VERTICAL;
+      snprintf(st->dofname[i], sizeof(mgDofName), "span%d.b%d", k + 1, j);
+    }
+  }
+  qsort(st->omega, (size_t)n, sizeof(double), cmp_freq);
+  st->nfreq = n;
+  return MG_OK;
+}

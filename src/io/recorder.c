@@ -1,0 +1,238 @@
+/* Run outputs: timeseries.csv (one header row naming every channel with its
+ * unit) and summary.json (status, statistics, min/max/RMS per channel). */
+#include "maglev/recorder.h"
+
+#include <errno.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/stat.h>
+
+#include "maglev/status.h"
+
+struct mgRecorder {
+  const mgModel* m;
+  char* dir;
+  char csv_tmp[4096], csv[4096];
+  FILE* f;
+  int n;
+  int* sel;
+  double *mn, *mx, *sum2, *tmn, *tmx;
+  long rows;
+  char* extra;
+  int io_error;
+};
+
+static int mkdir_p(const char* path) {
+  char buf[4096];
+  snprintf(buf, sizeof(buf), "%s", path);
+  for (char* p = buf + 1; *p; p++)
+    if (*p == '/') {
+      *p = 0;
+      if (mkdir(buf, 0777) && errno != EEXIST) return -1;
+      *p = '/';
+    }
+  if (mkdir(buf, 0777) && errno != EEXIST) return -1;
+  return 0;
+}
+
+static void rec_free(mgRecorder* r) {
+  if (!r) return;
+  if (r->f) fclose(r->f);
+  free(r->dir);
+  free(r->sel);
+  free(r->mn);
+  free(r->mx);
+  free(r->sum2);
+  free(r->tmn);
+  free(r->tmx);
+  free(r->extra);
+  free(r);
+}
+
+mgRecorder* mg_recorder_open(const mgModel* m, const char* dir, char* err, size_t errsz) {
+  mgRecorder* r = calloc(1, sizeof(*r));
+  if (!r) return NULL;
+  r->m = m;
+  size_t nc = (size_t)m->nchan + 1;
+  r->sel = malloc(nc * sizeof(int));
+  r->mn = malloc(nc * sizeof(double));
+  r->mx = malloc(nc * sizeof(double));
+  r->sum2 = calloc(nc, sizeof(double));
+  r->tmn = calloc(nc, sizeof(double));
+  r->tmx = calloc(nc, sizeof(double));
+  r->dir = malloc(strlen(dir) + 1);
+  if (!r->sel || !r->mn || !r->mx || !r->sum2 || !r->tmn || !r->tmx || !r->dir) {
+    snprintf(err, errsz, "out of memory");
+    rec_free(r);
+    return NULL;
+  }
+  strcpy(r->dir, dir);
+  const mgSpecScenario* sc = &m->spec->scenario;
+  r->n = mg_channels_select(m, sc->nchannel, sc->channel, r->sel);
+  if (sc->nchannel > 0 && r->n == 0) {
+    snprintf(err, errsz, "%s: scenario.output: no channel matches the given patterns",
+             m->spec->file ? m->spec->file : "model");
+    rec_free(r);
+    return NULL;
+  }
+  for (int i = 0; i < r->n; i++) {
+    r->mn[i] = INFINITY;
+    r->mx[i] = -INFINITY;
+  }
+  if (mkdir_p(dir)) {
+    snprintf(err, errsz, "%s: cannot create output directory: %s", dir, strerror(errno));
+    rec_free(r);
+    return NULL;
+  }
+  snprintf(r->csv, sizeof(r->csv), "%s/timeseries.csv", dir);
+  snprintf(r->csv_tmp, sizeof(r->csv_tmp), "%s/.timeseries.csv.tmp", dir);
+  r->f = fopen(r->csv_tmp, "w");
+  if (!r->f) {
+    snprintf(err, errsz, "%s: cannot write: %s", r->csv_tmp, strerror(errno));
+    rec_free(r);
+    return NULL;
+  }
+  fprintf(r->f, "t[s]");
+  for (int i = 0; i < r->n; i++) {
+    const mgChannel* c = &m->chan[r->sel[i]];
+    fprintf(r->f, ",%s[%s]", c->name, c->unit);
+  }
+  fputc('\n', r->f);
+  return r;
+}
+
+int mg_recorder_nchannels(const mgRecorder* r) { return r->n; }
+
+void mg_recorder_set_extra(mgRecorder* r, const char* json_members) {
+  free(r->extra);
+  r->extra = NULL;
+  if (json_members) {
+    r->extra = malloc(strlen(json_members) + 1);
+    if (r->extra) strcpy(r->extra, json_members);
+  }
+}
+
+int mg_recorder_sample(const mgModel* m, const mgData* d, void* ctx) {
+  mgRecorder* r = ctx;
+  /* a row is formatted completely before it is written */
+  char row[1 << 15];
+  size_t cap = sizeof(row);
+  int len = snprintf(row, cap, "%.10g", d->t);
+  FILE* f = r->f;
+  for (int i = 0; i < r->n; i++) {
+    double v = mg_channel_value(m, d, r->sel[i]);
+    if (v < r->mn[i]) {
+      r->mn[i] = v;
+      r->tmn[i] = d->t;
+    }
+    if (v > r->mx[i]) {
+      r->mx[i] = v;
+      r->tmx[i] = d->t;
+    }
+    r->sum2[i] += v * v;
+    if ((size_t)len + 32 >= cap) {
+      fwrite(row, 1, (size_t)len, f);
+      len = 0;
+    }
+    len += snprintf(row + len, cap - (size_t)len, ",%.10g", v);
+  }
+  row[len++] = '\n';
+  if (fwrite(row, 1, (size_t)len, f) != (size_t)len) r->io_error = 1;
+  r->rows++;
+  return 0;
+}
+
+static void json_str(FILE* f, const char* s) {
+  fputc('"', f);
+  for (; s && *s; s++) {
+    unsigned char c = (unsigned char)*s;
+    if (c == '"' || c == '\\')
+      fprintf(f, "\\%c", c);
+    else if (c < 0x20)
+      fprintf(f, "\\u%04x", c);
+    else
+      fputc(c, f);
+  }
+  fputc('"', f);
+}
+
+static void json_num(FILE* f, double v) {
+  if (isfinite(v))
+    fprintf(f, "%.10g", v);
+  else
+    fprintf(f, "null");
+}
+
+int mg_recorder_close(mgRecorder* r, int status, const char* msg, const mgSimStats* st,
+                      double wall_s, char* err, size_t errsz) {
+  int rc = 0;
+  if (fflush(r->f) || ferror(r->f) || r->io_error) {
+    snprintf(err, errsz, "%s: write failed", r->csv_tmp);
+    rc = -1;
+  }
+  fclose(r->f);
+  r->f = NULL;
+  if (rc == 0 && rename(r->csv_tmp, r->csv)) {
+    snprintf(err, errsz, "%s: cannot rename: %s", r->csv, strerror(errno));
+    rc = -1;
+  }
+  char js[4096], jst[4096];
+  snprintf(js, sizeof(js), "%s/summary.json", r->dir);
+  snprintf(jst, sizeof(jst), "%s/.summary.json.tmp", r->dir);
+  FILE* f = fopen(jst, "w");
+  if (!f) {
+    snprintf(err, errsz, "%s: cannot write: %s", jst, strerror(errno));
+    rec_free(r);
+    return -1;
+  }
+  const mgModel* m = r->m;
+  fprintf(f, "{\n  \"model\": ");
+  json_str(f, m->spec->file);
+  fprintf(f, ",\n  \"status\": ");
+  json_str(f, mg_status_key(status));
+  fprintf(f, ",\n  \"ok\": %s,\n  \"message\": ", status >= 0 ? "true" : "false");
+  json_str(f, msg ? msg : "");
+  fprintf(f, ",\n  \"t_end\": ");
+  json_num(f, st->t_end);
+  fprintf(f, ",\n  \"rows\": %ld,\n  \"wall_time_s\": ", r->rows);
+  json_num(f, wall_s);
+  fprintf(f,
+          ",\n  \"states\": %d,\n  \"dof\": %d,\n  \"solver\": {\"steps\": %ld, \"rhs_evals\": %ld, "
+          "\"jac_evals\": %ld, \"lin_setups\": %ld, \"err_test_fails\": %ld, "
+          "\"nonlin_iters\": %ld, \"nonlin_conv_fails\": %ld, \"roots\": %ld, \"last_step\": ",
+          m->nx, m->ndof, st->steps, st->rhs_evals, st->jac_evals, st->lin_setups, st->err_fails,
+          st->nonlin_iters, st->nonlin_fails, st->roots);
+  json_num(f, st->last_step);
+  fprintf(f, "}");
+  if (r->extra && r->extra[0]) fprintf(f, ",\n  %s", r->extra);
+  fprintf(f, ",\n  \"channels\": {");
+  for (int i = 0; i < r->n; i++) {
+    const mgChannel* c = &m->chan[r->sel[i]];
+    fprintf(f, "%s\n    ", i ? "," : "");
+    json_str(f, c->name);
+    fprintf(f, ": {\"unit\": ");
+    json_str(f, c->unit);
+    fprintf(f, ", \"min\": ");
+    json_num(f, r->rows ? r->mn[i] : NAN);
+    fprintf(f, ", \"max\": ");
+    json_num(f, r->rows ? r->mx[i] : NAN);
+    fprintf(f, ", \"rms\": ");
+    json_num(f, r->rows ? sqrt(r->sum2[i] / (double)r->rows) : NAN);
+    fprintf(f, ", \"t_min\": ");
+    json_num(f, r->tmn[i]);
+    fprintf(f, ", \"t_max\": ");
+    json_num(f, r->tmx[i]);
+    fprintf(f, "}");
+  }
+  fprintf(f, "\n  }\n}\n");
+  int bad = fflush(f) || ferror(f);
+  fclose(f);
+  if (bad || rename(jst, js)) {
+    snprintf(err, errsz, "%s: cannot write summary", js);
+    rc = -1;
+  }
+  rec_free(r);
+  return rc;
+}

@@ -1,0 +1,69 @@
+/* Freeing a spec and the spec's string arena. */
+#include <stdlib.h>
+#include <string.h>
+
+#include "io/spec_internal.h"
+#include "maglev/spec.h"
+
+const char* mg_load_arena_str(mgSpec* spec, const char* s) {
+  mgSpecArena* a = spec->arena;
+  if (!a) {
+    a = calloc(1, sizeof(*a));
+    if (!a) return NULL;
+    spec->arena = a;
+  }
+  for (int i = 0; i < a->n; i++)
+    if (strcmp(a->str[i], s) == 0) return a->str[i];
+  if (a->n == a->cap) {
+    int cap = a->cap ? 2 * a->cap : 8;
+    char** ns = realloc(a->str, (size_t)cap * sizeof(char*));
+    if (!ns) return NULL;
+    a->str = ns;
+    a->cap = cap;
+  }
+  size_t len = strlen(s) + 1;
+  char* d = malloc(len);
+  if (!d) return NULL;
+  memcpy(d, s, len);
+  a->str[a->n++] = d;
+  return d;
+}
+
+void mg_spec_free(mgSpec* spec) {
+  if (!spec) return;
+  free(spec->file);
+  for (int i = 0; i < spec->nparam; i++) free(spec->param_name[i]);
+  free(spec->param_name);
+  free(spec->param_value);
+  free(spec->body);
+  free(spec->conn);
+  for (int i = 0; i < spec->nmag; i++) {
+    free(spec->mag[i].point);
+    free(spec->mag[i].point_name);
+  }
+  free(spec->mag);
+  for (int i = 0; i < spec->ncontact; i++) free(spec->contact[i].point);
+  free(spec->contact);
+  for (int i = 0; i < spec->nvehicle; i++) {
+    free(spec->vehicle[i].profile_t);
+    free(spec->vehicle[i].profile_v);
+  }
+  free(spec->vehicle);
+  free(spec->track.line);
+  for (int i = 0; i < spec->scenario.nchannel; i++) free(spec->scenario.channel[i]);
+  free(spec->scenario.channel);
+  mgSpecArena* a = spec->arena;
+  if (a) {
+    for (int i = 0; i < a->n; i++) free(a->str[i]);
+    free(a->str);
+    free(a);
+  }
+  free(spec);
+}
+
+int mg_spec_body_find(const mgSpec* spec, const char* name) {
+  if (!spec || !name) return -1;
+  for (int i = 0; i < spec->nbody; i++)
+    if (strcmp(spec->body[i].name, name) == 0) return i;
+  return -1;
+}

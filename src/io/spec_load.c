@@ -1,0 +1,304 @@
+/* mg_spec_load: the model file (and its includes) -> mgSpec.
+ *
+ * Order within a file: parameters; (main file only) track, scenario,
+ * vehicles, solver; includes; bodies; connections; magnets; contacts. So an
+ * element may refer to bodies of its own file and of the files it includes. */
+#define _XOPEN_SOURCE 700 /* realpath */
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "io/spec_internal.h"
+#include "maglev/spec.h"
+
+static const char* const top_keys[] = {"parameters", "include", "bodies",   "connections",
+                                       "magnets",    "contacts", "vehicles", "track",
+                                       "scenario",   "solver",   "description", NULL};
+static const char* const include_keys[] = {"file", "prefix", "offset", "parameters", "repeat",
+                                           NULL};
+
+static char* xstrdup(const char* s) {
+  size_t n = strlen(s) + 1;
+  char* d = malloc(n);
+  if (d) memcpy(d, s, n);
+  return d;
+}
+
+static int add_param(mgLoad* L, const char* name, double value) {
+  mgSpec* s = L->spec;
+  for (int i = 0; i < s->nparam; i++)
+    if (strcmp(s->param_name[i], name) == 0) return 0; /* first definition wins */
+  if (s->nparam == L->cap_param) {
+    int cap = L->cap_param ? 2 * L->cap_param : 16;
+    char** nn = realloc(s->param_name, (size_t)cap * sizeof(char*));
+    if (!nn) return -1;
+    s->param_name = nn;
+    double* nv = realloc(s->param_value, (size_t)cap * sizeof(double));
+    if (!nv) return -1;
+    s->param_value = nv;
+    L->cap_param = cap;
+  }
+  char* d = xstrdup(name);
+  if (!d) return -1;
+  s->param_name[s->nparam] = d;
+  s->param_value[s->nparam] = value;
+  s->nparam++;
+  return 0;
+}
+
+/* the main file's sections that the included files do not have */
+static int load_main_sections(mgLoad* L, mgYNode* root) {
+  mgSpec* s = L->spec;
+  if (mg_load_track(L, mg_ymap_get(root, "track"))) return -1;
+  mgYNode* sc = mg_ymap_get(root, "scenario");
+  if (!sc)
+    return mg_yerr(root, "scenario", L->err, MG_LOAD_ERRSZ, "required key missing in model file");
+  mgSpecVehicle def;
+  memset(&def, 0, sizeof(def));
+  def.direction = 1;
+  snprintf(def.name, MG_NAME_MAX, "vehicle");
+  int rc = mg_load_scenario(L, sc, &def);
+  if (!rc) {
+    L->defveh = &def;
+    rc = mg_load_list(L, mg_ymap_get(root, "vehicles"), "vehicles", mg_load_vehicle);
+    L->defveh = NULL;
+  }
+  if (!rc && s->nvehicle == 0) {
+    /* the default vehicle takes over def's profile arrays */
+    s->vehicle = calloc(1, sizeof(*s->vehicle));
+    if (!s->vehicle) {
+      rc = mg_yerr(root, "vehicles", L->err, MG_LOAD_ERRSZ, "out of memory");
+    } else {
+      def.loc = mg_load_loc(L, sc);
+      s->vehicle[0] = def;
+      s->nvehicle = 1;
+      def.profile_t = def.profile_v = NULL;
+    }
+  }
+  free(def.profile_t);
+  free(def.profile_v);
+  if (rc) return -1;
+  return mg_load_solver(L, mg_ymap_get(root, "solver"));
+}
+
+/* load one model file; incnode: the include entry's file node (NULL: main) */
+static int load_file(mgLoad* L, const char* path, const mgParamOverride* ov, int nov,
+                     const mgYNode* incnode) {
+  mgSpec* s = L->spec;
+  char* canon = realpath(path, NULL);
+  if (incnode) {
+    if (!canon)
+      return mg_yerr(incnode, "file", L->err, MG_LOAD_ERRSZ, "cannot open '%s'", path);
+    for (int i = 0; i <= L->depth; i++)
+      if (L->stack[i] && strcmp(L->stack[i], canon) == 0) {
+        char msg[700];
+        size_t o = (size_t)snprintf(msg, sizeof(msg), "include cycle: ");
+        for (int j = i; j <= L->depth && o < sizeof(msg); j++)
+          o += (size_t)snprintf(msg + o, sizeof(msg) - o, "%s -> ", L->stack_name[j]);
+        if (o < sizeof(msg)) snprintf(msg + o, sizeof(msg) - o, "%s", path);
+        free(canon);
+        return mg_yerr(incnode, "file", L->err, MG_LOAD_ERRSZ, "%s", msg);
+      }
+    if (L->depth + 1 > MG_INCLUDE_DEPTH_MAX) {
+      free(canon);
+      return mg_yerr(incnode, "file", L->err, MG_LOAD_ERRSZ, "includes nested deeper than %d",
+                     MG_INCLUDE_DEPTH_MAX);
+    }
+  }
+  mgYDoc* doc = mg_ydoc_load(path, L->err, MG_LOAD_ERRSZ);
+  if (!doc) {
+    free(canon);
+    return -1;
+  }
+  const char* fname = mg_load_arena_str(s, path);
+  int depth = incnode ? L->depth + 1 : 0;
+  const char* oldfile = L->file;
+  int oldmain = L->main, olddepth = L->depth;
+  mgParamTable* oldpar = L->par;
+  mgParamTable par;
+  memset(&par, 0, sizeof(par));
+  int rc = -1;
+  if (!fname) {
+    mg_yerr(NULL, path, L->err, MG_LOAD_ERRSZ, "out of memory");
+    goto done;
+  }
+  L->file = fname;
+  L->main = incnode == NULL;
+  L->depth = depth;
+  L->stack[depth] = canon;
+  L->stack_name[depth] = fname;
+  mgYNode* root = doc->root;
+  if (root->kind != MG_YMAP) {
+    mg_yerr(root, "model", L->err, MG_LOAD_ERRSZ, "the model file must be a YAML map");
+    goto done;
+  }
+  if (mg_load_keys(L, root, top_keys, "model file")) goto done;
+  if (mg_load_params(L, mg_ymap_get(root, "parameters"), ov, nov, &par)) goto done;
+  L->par = &par;
+  /* parameters of included files are recorded with the include prefix
+   * (without the predefined g) */
+  int own_g = mg_ymap_find(mg_ymap_get(root, "parameters"), "g") >= 0;
+  for (int i = 0; i < par.n; i++) {
+    char nm[2 * MG_NAME_MAX + 8];
+    if (!L->main && !own_g && strcmp(par.name[i], "g") == 0) continue;
+    snprintf(nm, sizeof(nm), "%s%s", L->main ? "" : L->prefix, par.name[i]);
+    if (add_param(L, nm, par.value[i])) {
+      mg_yerr(NULL, "parameters", L->err, MG_LOAD_ERRSZ, "out of memory");
+      goto done;
+    }
+  }
+  if (L->main && load_main_sections(L, root)) goto done;
+  if (mg_load_list(L, mg_ymap_get(root, "include"), "include", mg_load_include) ||
+      mg_load_list(L, mg_ymap_get(root, "bodies"), "bodies", mg_load_body) ||
+      mg_load_list(L, mg_ymap_get(root, "connections"), "connections", mg_load_connection) ||
+      mg_load_list(L, mg_ymap_get(root, "magnets"), "magnets", mg_load_magnet) ||
+      mg_load_list(L, mg_ymap_get(root, "contacts"), "contacts", mg_load_contact))
+    goto done;
+  rc = 0;
+done:
+  L->stack[depth] = NULL;
+  L->file = oldfile;
+  L->main = oldmain;
+  L->depth = olddepth;
+  L->par = oldpar;
+  mg_param_free(&par);
+  free(canon);
+  mg_ydoc_free(doc);
+  return rc;
+}
+
+int mg_load_include(mgLoad* L, mgYNode* e, int index) {
+  (void)index;
+  char file[1024], pre[MG_NAME_MAX] = "";
+  double off[3] = {0, 0, 0};
+  const mgYNode* fn = e;
+  mgParamOverride* ov = NULL;
+  int nov = 0, rc = -1;
+  if (e->kind == MG_YSCALAR) {
+    snprintf(file, sizeof(file), "%s", e->str);
+  } else {
+    const char* f;
+    if (mg_load_keys(L, e, include_keys, "include") ||
+        mg_load_str(L, e, "file", 1, "include", &fn, &f) ||
+        mg_load_subst(L, fn, "file", f, file, sizeof(file)))
+      return -1;
+    const mgYNode* pn;
+    const char* p;
+    if (mg_load_str(L, e, "prefix", 0, "include", &pn, &p)) return -1;
+    if (p && p[0]) {
+      /* validated as a name (a prefix is the start of one) */
+      if (mg_load_name_node(L, pn, "prefix", 0, pre)) return -1;
+    }
+    if (mg_load_vec3(L, e, "offset", NULL, 0, "include", off)) return -1;
+    mgYNode* pm = mg_ymap_get(e, "parameters");
+    if (pm) {
+      if (mg_load_want_map(L, pm, "parameters")) return -1;
+      ov = calloc((size_t)pm->n + 1, sizeof(*ov));
+      if (!ov) return mg_yerr(pm, "parameters", L->err, MG_LOAD_ERRSZ, "out of memory");
+      for (int i = 0; i < pm->n; i++) {
+        pm->used[i] = 1;
+        if (mg_load_scalar(L, pm->item[i], pm->key[i], &ov[i].value)) goto done;
+        ov[i].name = pm->key[i];
+        ov[i].has_value = 1;
+        ov[i].file = pm->file;
+        ov[i].line = pm->key_line[i];
+        ov[i].col = pm->key_col[i];
+        nov++;
+      }
+    }
+  }
+  if (!file[0]) {
+    rc = mg_yerr(fn, "file", L->err, MG_LOAD_ERRSZ, "empty file name");
+    goto done;
+  }
+  /* path relative to the including file */
+  char path[2048];
+  const char* slash = strrchr(L->file, '/');
+  if (file[0] == '/' || !slash)
+    snprintf(path, sizeof(path), "%s", file);
+  else
+    snprintf(path, sizeof(path), "%.*s/%s", (int)(slash - L->file), L->file, file);
+  char oldpre[MG_NAME_MAX];
+  double oldoff[3];
+  memcpy(oldpre, L->prefix, sizeof(oldpre));
+  memcpy(oldoff, L->offset, sizeof(oldoff));
+  if (strlen(L->prefix) + strlen(pre) > MG_NAME_MAX - 1) {
+    rc = mg_yerr(fn, "prefix", L->err, MG_LOAD_ERRSZ, "prefix '%s%s' too long", L->prefix, pre);
+    goto done;
+  }
+  strcat(L->prefix, pre);
+  for (int i = 0; i < 3; i++) L->offset[i] += off[i];
+  rc = load_file(L, path, ov, nov, fn);
+  memcpy(L->prefix, oldpre, sizeof(oldpre));
+  memcpy(L->offset, oldoff, sizeof(oldoff));
+done:
+  free(ov);
+  return rc;
+}
+
+/* "name=value" overrides of --set */
+static int parse_sets(mgLoad* L, int nset, const char* const* set, mgParamOverride* ov,
+                      char** buf) {
+  for (int i = 0; i < nset; i++) {
+    const char* eq = set[i] ? strchr(set[i], '=') : NULL;
+    if (!eq) {
+      snprintf(L->err, MG_LOAD_ERRSZ, "--set: expected name=value (got '%s')",
+               set[i] ? set[i] : "(null)");
+      return -1;
+    }
+    char* b = xstrdup(set[i]);
+    if (!b) {
+      snprintf(L->err, MG_LOAD_ERRSZ, "--set: out of memory");
+      return -1;
+    }
+    buf[i] = b;
+    char* e = b + (eq - set[i]);
+    *e = 0;
+    char* name = b;
+    while (*name == ' ' || *name == '\t') name++;
+    for (char* t = e - 1; t >= name && (*t == ' ' || *t == '\t'); t--) *t = 0;
+    char* val = e + 1;
+    while (*val == ' ' || *val == '\t') val++;
+    if (!name[0] || !val[0]) {
+      snprintf(L->err, MG_LOAD_ERRSZ, "--set: expected name=value (got '%s')", set[i]);
+      return -1;
+    }
+    ov[i].name = name;
+    ov[i].text = val;
+  }
+  return 0;
+}
+
+mgSpec* mg_spec_load(const char* path, int nset, const char* const* set, char* err,
+                     size_t errsz) {
+  char ebuf[MG_LOAD_ERRSZ];
+  ebuf[0] = 0;
+  mgLoad L;
+  memset(&L, 0, sizeof(L));
+  L.err = ebuf;
+  mgSpec* spec = calloc(1, sizeof(*spec));
+  mgParamOverride* ov = nset > 0 ? calloc((size_t)nset, sizeof(*ov)) : NULL;
+  char** buf = nset > 0 ? calloc((size_t)nset, sizeof(char*)) : NULL;
+  int rc = -1;
+  if (!spec || (nset > 0 && (!ov || !buf))) {
+    snprintf(ebuf, sizeof(ebuf), "%s: out of memory", path ? path : "model");
+  } else if (!path) {
+    snprintf(ebuf, sizeof(ebuf), "model: no file given");
+  } else if ((spec->file = xstrdup(path)) == NULL) {
+    snprintf(ebuf, sizeof(ebuf), "%s: out of memory", path);
+  } else {
+    L.spec = spec;
+    if (parse_sets(&L, nset < 0 ? 0 : nset, set, ov, buf) == 0)
+      rc = load_file(&L, path, ov, nset < 0 ? 0 : nset, NULL);
+  }
+  for (int i = 0; buf && i < nset; i++) free(buf[i]);
+  free(buf);
+  free(ov);
+  if (rc) {
+    if (err && errsz) snprintf(err, errsz, "%s", ebuf);
+    mg_spec_free(spec);
+    return NULL;
+  }
+  if (err && errsz) err[0] = 0;
+  return spec;
+}

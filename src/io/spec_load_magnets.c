@@ -1,0 +1,243 @@
+/* `magnets:` elements: common keys, then the model's own parameter keys
+ * (magnet.h type objects), defaults, and the model's validate(). */
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "io/spec_internal.h"
+#include "maglev/magnet.h"
+
+#ifndef M_PI
+#define M_PI 3.14159265358979323846
+#endif
+
+static const char* const mag_keys[] = {
+    "name",    "model",   "body",     "point",  "points", "point_names",   "axis",
+    "lateral", "cant",    "S0",       "F0",     "length", "lateral_shift", "line",
+    "enabled", "accel",   "sensor",   "repeat", NULL};
+#define NMAGKEYS ((int)(sizeof(mag_keys) / sizeof(mag_keys[0])) - 1)
+
+static const char* const accel_names[] = {"ideal", "sensor", NULL};
+static const char* const sensor_keys[] = {"mass", "frequency", "damping", NULL};
+
+/* sensor defaults: seed 004 §29.3.3, Figure 29.11 (ms, fs, beta) */
+#define SENSOR_MASS 0.01
+#define SENSOR_FREQ 500.0
+#define SENSOR_ZETA 0.3
+
+static int load_model(mgLoad* L, mgYNode* m, const char* ctx, const mgMagnetType** out) {
+  const mgYNode* nd;
+  const char* model;
+  if (mg_load_str(L, m, "model", 1, ctx, &nd, &model)) return -1;
+  *out = mg_magnet_type_find(model);
+  if (*out) {
+    if ((*out)->nparam > MG_MAGNET_PARAM_MAX)
+      return mg_yerr(nd, "model", L->err, MG_LOAD_ERRSZ, "model '%s' has too many parameters",
+                     model);
+    return 0;
+  }
+  const char* const* names = mg_magnet_type_names();
+  const char* s = mg_did_you_mean(model, names);
+  if (s)
+    return mg_yerr(nd, "model", L->err, MG_LOAD_ERRSZ,
+                   "unknown magnet model '%s' (did you mean '%s'?)", model, s);
+  char list[256];
+  size_t o = 0;
+  list[0] = 0;
+  for (int i = 0; names[i] && o < sizeof(list); i++)
+    o += (size_t)snprintf(list + o, sizeof(list) - o, "%s%s", i ? ", " : "", names[i]);
+  return mg_yerr(nd, "model", L->err, MG_LOAD_ERRSZ, "unknown magnet model '%s' (known: %s)",
+                 model, list);
+}
+
+/* is a point name used by an earlier magnet (or earlier in this one)? */
+static const char* point_name_owner(const mgSpec* s, int nmag, const char* name) {
+  for (int i = 0; i <= nmag && i < s->nmag; i++) {
+    const mgSpecMagnet* g = &s->mag[i];
+    if (!g->point_name) continue;
+    for (int j = 0; j < g->npoint; j++)
+      if (g->point_name[j][0] && strcmp(g->point_name[j], name) == 0) return g->name;
+  }
+  return NULL;
+}
+
+static int load_point_names(mgLoad* L, mgYNode* m, mgSpecMagnet* g) {
+  mgSpec* s = L->spec;
+  g->point_name = calloc((size_t)g->npoint, MG_NAME_MAX);
+  if (!g->point_name) return mg_yerr(m, "point_names", L->err, MG_LOAD_ERRSZ, "out of memory");
+  mgYNode* pn = mg_ymap_get(m, "point_names");
+  const mgYNode* at = pn ? pn : mg_ymap_get(m, "name");
+  if (pn) {
+    if (mg_load_want_seq(L, pn, "point_names")) return -1;
+    if (pn->n != g->npoint)
+      return mg_yerr(pn, "point_names", L->err, MG_LOAD_ERRSZ,
+                     "expected %d name%s (one per point), got %d", g->npoint,
+                     g->npoint == 1 ? "" : "s", pn->n);
+  }
+  for (int j = 0; j < g->npoint; j++) {
+    char nm[MG_NAME_MAX];
+    if (pn) {
+      if (mg_load_name_node(L, pn->item[j], "point_names", 1, nm)) return -1;
+      at = pn->item[j];
+    } else if (g->npoint == 1) {
+      memcpy(nm, g->name, MG_NAME_MAX);
+    } else {
+      char tmp[2 * MG_NAME_MAX];
+      snprintf(tmp, sizeof(tmp), "%s.%d", g->name, j + 1);
+      if (strlen(tmp) > MG_NAME_MAX - 1)
+        return mg_yerr(at, "name", L->err, MG_LOAD_ERRSZ, "point name '%s' too long (max %d)",
+                       tmp, MG_NAME_MAX - 1);
+      memcpy(nm, tmp, MG_NAME_MAX);
+    }
+    const char* owner = point_name_owner(s, s->nmag - 1, nm);
+    if (owner)
+      return mg_yerr(at, pn ? "point_names" : "name", L->err, MG_LOAD_ERRSZ,
+                     "duplicate magnet point name '%s' (used by magnet '%s')", nm, owner);
+    memcpy(g->point_name[j], nm, MG_NAME_MAX);
+  }
+  return 0;
+}
+
+/* axis, lateral and cant (rotation about the vehicle x axis) */
+static int load_axes(mgLoad* L, mgYNode* m, const char* ctx, mgSpecMagnet* g) {
+  const double z[3] = {0, 0, 1};
+  if (mg_load_dir(L, m, "axis", z, NULL, g->axis)) return -1;
+  const double* a = g->axis;
+  double base[3] = {0, 0, 0};
+  if (fabs(a[2]) >= fabs(a[0]) && fabs(a[2]) >= fabs(a[1]))
+    base[1] = 1;
+  else
+    base[2] = 1;
+  int given;
+  if (mg_load_dir(L, m, "lateral", base, &given, g->lateral)) return -1;
+  double* l = g->lateral;
+  double d = a[0] * l[0] + a[1] * l[1] + a[2] * l[2];
+  if (given && fabs(d) > 1e-9)
+    return mg_yerr(mg_ymap_get(m, "lateral"), "lateral", L->err, MG_LOAD_ERRSZ,
+                   "must be perpendicular to axis (axis . lateral = %g)", d);
+  if (!given) { /* Gram-Schmidt on the default direction */
+    for (int i = 0; i < 3; i++) l[i] -= d * a[i];
+    double n = sqrt(l[0] * l[0] + l[1] * l[1] + l[2] * l[2]);
+    for (int i = 0; i < 3; i++) l[i] /= n;
+  }
+  double cant;
+  if (mg_load_num(L, m, "cant", 0, 0, ctx, &cant)) return -1;
+  if (!(cant > -90 && cant < 90))
+    return mg_yerr(mg_ymap_get(m, "cant"), "cant", L->err, MG_LOAD_ERRSZ,
+                   "must be in (-90, 90) degrees (got %g)", cant);
+  g->cant = cant * M_PI / 180.0;
+  double c = cos(g->cant), s = sin(g->cant);
+  double* v[2] = {g->axis, g->lateral};
+  for (int k = 0; k < 2; k++) {
+    double y = v[k][1], zz = v[k][2];
+    v[k][1] = c * y - s * zz;
+    v[k][2] = s * y + c * zz;
+  }
+  return 0;
+}
+
+static int load_sensor(mgLoad* L, mgYNode* m, const char* mctx, mgSpecMagnet* g) {
+  g->sensor_mass = SENSOR_MASS;
+  g->sensor_freq = SENSOR_FREQ;
+  g->sensor_zeta = SENSOR_ZETA;
+  mgYNode* sn = mg_ymap_get(m, "sensor");
+  if (!sn) return 0;
+  char ctx[160];
+  snprintf(ctx, sizeof(ctx), "sensor of %s", mctx);
+  if (mg_load_want_map(L, sn, "sensor") || mg_load_keys(L, sn, sensor_keys, ctx)) return -1;
+  return mg_load_num(L, sn, "mass", SENSOR_MASS, MG_LD_POSITIVE, ctx, &g->sensor_mass) ||
+                 mg_load_num(L, sn, "frequency", SENSOR_FREQ, MG_LD_POSITIVE, ctx,
+                             &g->sensor_freq) ||
+                 mg_load_num(L, sn, "damping", SENSOR_ZETA, MG_LD_POSITIVE, ctx, &g->sensor_zeta)
+             ? -1
+             : 0;
+}
+
+/* the model's parameters in table order, defaults, then validate() */
+static int load_model_params(mgLoad* L, mgYNode* m, const char* ctx, mgSpecMagnet* g) {
+  const mgMagnetType* t = g->type;
+  for (int i = 0; i < t->nparam; i++) {
+    const mgMagnetParam* p = &t->param[i];
+    mgYNode* nd = mg_ymap_get(m, p->key);
+    g->param_loc[i] = mg_load_loc(L, nd ? nd : m);
+    if (!nd) {
+      if (p->flags & MG_PARAM_REQUIRED)
+        return mg_yerr(m, p->key, L->err, MG_LOAD_ERRSZ, "required key missing in %s (model %s)",
+                       ctx, t->name);
+      g->param[i] = p->def;
+      continue;
+    }
+    double v;
+    unsigned fl = (p->flags & MG_PARAM_POSITIVE ? MG_LD_POSITIVE : 0) |
+                  (p->flags & MG_PARAM_NONNEG ? MG_LD_NONNEG : 0);
+    if (mg_load_scalar(L, nd, p->key, &v) || mg_load_check(L, nd, p->key, v, fl)) return -1;
+    g->param[i] = v;
+  }
+  int bad = -1;
+  char msg[512] = "invalid parameters";
+  if (t->validate && t->validate(g, &bad, msg, sizeof(msg))) {
+    if (bad >= 0 && bad < t->nparam)
+      snprintf(L->err, MG_LOAD_ERRSZ, "%s:%d:%d: %s: %s", g->param_loc[bad].file,
+               g->param_loc[bad].line, g->param_loc[bad].col, t->param[bad].key, msg);
+    else
+      snprintf(L->err, MG_LOAD_ERRSZ, "%s:%d:%d: %s: %s", g->loc.file, g->loc.line, g->loc.col,
+               g->name, msg);
+    return -1;
+  }
+  return 0;
+}
+
+int mg_load_magnet(mgLoad* L, mgYNode* m, int index) {
+  mgSpec* s = L->spec;
+  char name[MG_NAME_MAX] = "", ctx[128];
+  mgYNode* nn = mg_ymap_get(m, "name");
+  if (nn && mg_load_name_node(L, nn, "name", 1, name)) return -1;
+  mg_load_context(ctx, sizeof(ctx), "magnet", name, index);
+  const mgMagnetType* type;
+  if (load_model(L, m, ctx, &type)) return -1;
+  /* allowed keys: common keys + the model's keys */
+  const char* allowed[NMAGKEYS + MG_MAGNET_PARAM_MAX + 1];
+  int na = 0;
+  for (int i = 0; i < NMAGKEYS; i++) allowed[na++] = mag_keys[i];
+  for (int i = 0; i < type->nparam; i++) allowed[na++] = type->param[i].key;
+  allowed[na] = NULL;
+  char kctx[200];
+  snprintf(kctx, sizeof(kctx), "%s (model %s)", ctx, type->name);
+  if (mg_load_keys(L, m, allowed, kctx)) return -1;
+  if (!nn) return mg_yerr(m, "name", L->err, MG_LOAD_ERRSZ, "required key missing in %s", ctx);
+  for (int i = 0; i < s->nmag; i++)
+    if (strcmp(s->mag[i].name, name) == 0)
+      return mg_yerr(nn, "name", L->err, MG_LOAD_ERRSZ,
+                     "duplicate magnet name '%s' (first at %s:%d)", name, s->mag[i].loc.file,
+                     s->mag[i].loc.line);
+  mgSpecMagnet* g = mg_load_grow((void**)&s->mag, &L->cap_mag, s->nmag, sizeof(*g));
+  if (!g) return mg_yerr(m, "name", L->err, MG_LOAD_ERRSZ, "out of memory");
+  s->nmag++; /* owns point and point_name from here on */
+  memcpy(g->name, name, sizeof(name));
+  g->type = type;
+  g->loc = mg_load_loc(L, m);
+  const mgYNode* where;
+  if (mg_load_body_ref(L, m, "body", 0, ctx, &g->body) ||
+      mg_load_points(L, m, ctx, 1, &g->point, &g->npoint, &where))
+    return -1;
+  if (g->npoint < type->min_points || g->npoint > type->max_points) {
+    if (type->min_points == type->max_points)
+      return mg_yerr(where, "points", L->err, MG_LOAD_ERRSZ,
+                     "model %s takes %d point%s per magnet (got %d)", type->name,
+                     type->min_points, type->min_points == 1 ? "" : "s", g->npoint);
+    return mg_yerr(where, "points", L->err, MG_LOAD_ERRSZ,
+                   "model %s takes %d to %d points per magnet (got %d)", type->name,
+                   type->min_points, type->max_points, g->npoint);
+  }
+  if (load_point_names(L, m, g) || load_axes(L, m, ctx, g) ||
+      mg_load_num(L, m, "S0", 0, MG_LD_REQUIRED | MG_LD_POSITIVE, ctx, &g->S0) ||
+      mg_load_num(L, m, "F0", 0, 0, ctx, &g->F0) ||
+      mg_load_num(L, m, "length", 0, MG_LD_NONNEG, ctx, &g->length) ||
+      mg_load_num(L, m, "lateral_shift", 0, 0, ctx, &g->lateral_shift) ||
+      mg_load_line_ref(L, m, "line", &g->line) || mg_load_bool(L, m, "enabled", 1, &g->enabled) ||
+      mg_load_enum(L, m, "accel", accel_names, MG_ACCEL_IDEAL, &g->accel) ||
+      load_sensor(L, m, ctx, g) || load_model_params(L, m, ctx, g))
+    return -1;
+  return 0;
+}

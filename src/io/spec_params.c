@@ -1,0 +1,194 @@
+/* The `parameters:` section: order-independent resolution by repeated passes,
+ * `--set` overrides and include-entry overrides, cycle detection. */
+#include <ctype.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "io/spec_internal.h"
+
+typedef struct {
+  const char* name;
+  const char* text;      /* expression (or number) */
+  const mgYNode* node;   /* value node, NULL for predefined g */
+  int from_set;          /* text comes from --set */
+  int has_value;         /* value given (include override) */
+  double value;
+  int done;
+} Def;
+
+static int is_ident(const char* s) {
+  if (!isalpha((unsigned char)s[0]) && s[0] != '_') return 0;
+  for (; *s; s++)
+    if (!isalnum((unsigned char)*s) && *s != '_') return 0;
+  return 1;
+}
+
+/* error at a definition (its value node, or --set) */
+static int def_err(mgLoad* L, const Def* d, const char* msg) {
+  if (d->from_set || !d->node)
+    snprintf(L->err, MG_LOAD_ERRSZ, "--set: %s: %s", d->name, msg);
+  else
+    mg_yerr(d->node, d->name, L->err, MG_LOAD_ERRSZ, "%s", msg);
+  return -1;
+}
+
+static int def_find(const Def* d, int n, const char* name) {
+  for (int i = 0; i < n; i++)
+    if (strcmp(d[i].name, name) == 0) return i;
+  return -1;
+}
+
+static int apply_overrides(mgLoad* L, Def* d, int n, const mgParamOverride* ov, int nov) {
+  const char** names = malloc((size_t)(n + 1) * sizeof(char*));
+  if (!names) return mg_yerr(NULL, "parameters", L->err, MG_LOAD_ERRSZ, "out of memory");
+  for (int i = 0; i < n; i++) names[i] = d[i].name;
+  names[n] = NULL;
+  int rc = 0;
+  for (int k = 0; k < nov && !rc; k++) {
+    int i = def_find(d, n, ov[k].name);
+    if (i < 0) {
+      const char* s = mg_did_you_mean(ov[k].name, names);
+      char hint[128] = "";
+      if (s) snprintf(hint, sizeof(hint), " (did you mean '%s'?)", s);
+      if (!ov[k].file)
+        snprintf(L->err, MG_LOAD_ERRSZ, "--set: unknown parameter '%s'%s", ov[k].name, hint);
+      else
+        snprintf(L->err, MG_LOAD_ERRSZ, "%s:%d:%d: %s: not a parameter of '%s'%s", ov[k].file,
+                 ov[k].line, ov[k].col, ov[k].name, L->file, hint);
+      rc = -1;
+      break;
+    }
+    if (ov[k].has_value) {
+      d[i].has_value = 1;
+      d[i].value = ov[k].value;
+    } else {
+      d[i].text = ov[k].text;
+      d[i].from_set = 1;
+    }
+  }
+  free(names);
+  return rc;
+}
+
+/* unresolved: report an undefined name or a cycle */
+static int report_unresolved(mgLoad* L, Def* d, int n, const mgParamTable* t) {
+  int first = -1;
+  for (int i = 0; i < n && first < 0; i++)
+    if (!d[i].done) first = i;
+  int* seen = calloc((size_t)n, sizeof(int));
+  if (!seen) return def_err(L, &d[first], "out of memory");
+  int cur = first, step = 1, rc = -1;
+  char miss[128], msg[600];
+  for (;;) {
+    seen[cur] = step++;
+    if (!mg_load_expr_missing(d[cur].text, t, miss, sizeof(miss))) { /* cannot happen */
+      rc = def_err(L, &d[cur], "cannot resolve parameter");
+      break;
+    }
+    int nx = def_find(d, n, miss);
+    if (nx < 0) {
+      snprintf(msg, sizeof(msg), "undefined parameter '%s' in '%s'", miss, d[cur].text);
+      rc = def_err(L, &d[cur], msg);
+      break;
+    }
+    if (seen[nx]) {
+      /* cycle nx -> ... -> cur -> nx, in chain order */
+      size_t o = 0;
+      o += (size_t)snprintf(msg + o, sizeof(msg) - o, "circular parameter definition ");
+      for (int s = seen[nx]; s < step && o < sizeof(msg); s++)
+        for (int i = 0; i < n; i++)
+          if (seen[i] == s) o += (size_t)snprintf(msg + o, sizeof(msg) - o, "%s -> ", d[i].name);
+      if (o < sizeof(msg)) snprintf(msg + o, sizeof(msg) - o, "%s", d[nx].name);
+      rc = def_err(L, &d[nx], msg);
+      break;
+    }
+    cur = nx;
+  }
+  free(seen);
+  return rc;
+}
+
+int mg_load_params(mgLoad* L, mgYNode* map, const mgParamOverride* ov, int nov,
+                   mgParamTable* out) {
+  memset(out, 0, sizeof(*out));
+  if (map && mg_load_want_map(L, map, "parameters")) return -1;
+  int nmap = map ? map->n : 0;
+  Def* d = calloc((size_t)nmap + 1, sizeof(Def));
+  if (!d) return mg_yerr(map, "parameters", L->err, MG_LOAD_ERRSZ, "out of memory");
+  int n = 0, rc = -1;
+  if (mg_ymap_find(map, "g") < 0) {
+    d[n].name = "g";
+    d[n].text = "9.81";
+    n++;
+  }
+  for (int i = 0; i < nmap; i++) {
+    const char* key = map->key[i];
+    const mgYNode* v = map->item[i];
+    map->used[i] = 1;
+    if (!is_ident(key)) {
+      mg_yerr_key(map, key, L->err, MG_LOAD_ERRSZ,
+                  "invalid parameter name (letters, digits and _, not starting with a digit)");
+      goto done;
+    }
+    if (strcmp(key, "pi") == 0 || strcmp(key, "e") == 0) {
+      mg_yerr_key(map, key, L->err, MG_LOAD_ERRSZ, "'%s' is a predefined constant", key);
+      goto done;
+    }
+    if (v->kind != MG_YSCALAR || !v->str[0]) {
+      mg_yerr(v, key, L->err, MG_LOAD_ERRSZ, "expected a number or expression");
+      goto done;
+    }
+    d[n].name = key;
+    d[n].text = v->str;
+    d[n].node = v;
+    n++;
+  }
+  if (apply_overrides(L, d, n, ov, nov)) goto done;
+
+  /* repeated passes until nothing more resolves */
+  mgParamTable t = {0, 0, NULL, NULL};
+  int left = n, progress = 1;
+  char miss[128], msg[600];
+  while (left && progress) {
+    progress = 0;
+    for (int i = 0; i < n; i++) {
+      if (d[i].done) continue;
+      double v = d[i].value;
+      if (!d[i].has_value) {
+        if (mg_load_expr_missing(d[i].text, &t, miss, sizeof(miss))) continue;
+        if (mg_load_eval(d[i].text, &t, &v, msg, sizeof(msg))) {
+          def_err(L, &d[i], msg);
+          mg_param_free(&t);
+          goto done;
+        }
+      }
+      if (mg_param_set(&t, d[i].name, v)) {
+        def_err(L, &d[i], "out of memory");
+        mg_param_free(&t);
+        goto done;
+      }
+      d[i].value = v;
+      d[i].done = 1;
+      left--;
+      progress = 1;
+    }
+  }
+  if (left) {
+    report_unresolved(L, d, n, &t);
+    mg_param_free(&t);
+    goto done;
+  }
+  mg_param_free(&t);
+  /* definition order */
+  for (int i = 0; i < n; i++)
+    if (mg_param_set(out, d[i].name, d[i].value)) {
+      def_err(L, &d[i], "out of memory");
+      goto done;
+    }
+  rc = 0;
+done:
+  if (rc) mg_param_free(out);
+  free(d);
+  return rc;
+}

@@ -1,0 +1,82 @@
+/* maglev CLI: shared option handling, clock and progress bar. */
+#include "cli_common.h"
+
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <time.h>
+#include <unistd.h>
+
+int mg_cli_take_set(int argc, char** argv, int* i, mgCliModelOpts* o) {
+  const char* a = argv[*i];
+  const char* v = NULL;
+  if (strcmp(a, "--set") == 0) {
+    if (*i + 1 >= argc) {
+      fprintf(stderr, "maglev: --set needs name=value\n");
+      return -1;
+    }
+    v = argv[++*i];
+  } else if (strncmp(a, "--set=", 6) == 0) {
+    v = a + 6;
+  } else {
+    return 0;
+  }
+  if (!strchr(v, '=') || v[0] == '=') {
+    fprintf(stderr, "maglev: --set %s: expected name=value\n", v);
+    return -1;
+  }
+  if (o->nset >= MG_CLI_MAX_SET) {
+    fprintf(stderr, "maglev: too many --set options\n");
+    return -1;
+  }
+  o->set[o->nset++] = v;
+  return 1;
+}
+
+int mg_cli_double(const char* opt, const char* s, double* out) {
+  char* end = NULL;
+  double v = s ? strtod(s, &end) : 0;
+  if (!s || end == s || *end) {
+    fprintf(stderr, "maglev: %s: expected a number, got '%s'\n", opt, s ? s : "");
+    return -1;
+  }
+  *out = v;
+  return 0;
+}
+
+double mg_cli_now(void) {
+  struct timespec ts;
+  clock_gettime(CLOCK_MONOTONIC, &ts);
+  return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
+}
+
+void mg_progress_init(mgProgress* p, double t_end) {
+  p->t0_wall = mg_cli_now();
+  p->last_draw = 0;
+  p->t_end = t_end;
+  p->active = 0;
+  p->enabled = isatty(2);
+}
+
+void mg_progress_update(mgProgress* p, double t) {
+  if (!p->enabled) return;
+  double now = mg_cli_now();
+  if (now - p->t0_wall < 1.0 || now - p->last_draw < 0.1) return;
+  p->last_draw = now;
+  p->active = 1;
+  double frac = p->t_end > 0 ? t / p->t_end : 1;
+  if (frac > 1) frac = 1;
+  int w = 40, k = (int)(frac * w);
+  char bar[64];
+  for (int i = 0; i < w; i++) bar[i] = i < k ? '#' : '.';
+  bar[w] = 0;
+  double el = now - p->t0_wall;
+  double eta = frac > 0 ? el * (1 - frac) / frac : 0;
+  fprintf(stderr, "\r[%s] %5.1f%%  t = %.3f s  elapsed %.1f s  eta %.1f s ", bar, 100 * frac, t,
+          el, eta);
+}
+
+void mg_progress_done(mgProgress* p) {
+  if (p->active) fprintf(stderr, "\n");
+  p->active = 0;
+}

@@ -1,0 +1,111 @@
+/* maglev check MODEL: validate a model and print its size and static loads. */
+#include <math.h>
+#include <stdio.h>
+#include <string.h>
+
+#include "cli_common.h"
+#include "commands.h"
+#include "maglev/model.h"
+#include "maglev/statics.h"
+#include "maglev/status.h"
+
+static void help(void) {
+  printf(
+      "usage: maglev check MODEL [--set name=value]...\n\n"
+      "Validates MODEL and prints the number of bodies, degrees of freedom and\n"
+      "states (mechanical, magnet/controller/observer, sensor), the total mass,\n"
+      "and the static load of every magnet point and contact point at the static\n"
+      "equilibrium of the mechanics (Newton on the static equations with the\n"
+      "magnet states held at their initial values).\n");
+}
+
+int cmd_check(int argc, char** argv) {
+  mgCliModelOpts o = {0};
+  for (int i = 1; i < argc; i++) {
+    int r = mg_cli_take_set(argc, argv, &i, &o);
+    if (r < 0) return MG_EXIT_USAGE;
+    if (r) continue;
+    if (strcmp(argv[i], "--help") == 0 || strcmp(argv[i], "-h") == 0) {
+      help();
+      return MG_EXIT_OK;
+    }
+    if (argv[i][0] == '-') {
+      fprintf(stderr, "maglev check: unknown option '%s'\n", argv[i]);
+      return MG_EXIT_USAGE;
+    }
+    if (o.model) {
+      fprintf(stderr, "maglev check: only one MODEL\n");
+      return MG_EXIT_USAGE;
+    }
+    o.model = argv[i];
+  }
+  if (!o.model) {
+    fprintf(stderr, "usage: maglev check MODEL [--set name=value]...\n");
+    return MG_EXIT_USAGE;
+  }
+  char err[1024];
+  mgModel* m = mg_model_load(o.model, o.nset, o.set, err, sizeof(err));
+  if (!m) {
+    fprintf(stderr, "%s\n", err);
+    return MG_EXIT_INPUT;
+  }
+  const mgSpec* s = m->spec;
+  int nroot = 0;
+  for (int b = 0; b < s->nbody; b++) nroot += m->body_root[b] == b;
+  int nzmag = 0, nsens = 0;
+  for (int u = 0; u < m->nmag; u++) nzmag += m->mag_nz[u];
+  for (int p = 0; p < m->nmagpt; p++) nsens += m->pt_sensor[p] >= 0;
+  double mass = mg_model_total_mass(m);
+  printf("model: %s\n", o.model);
+  printf("bodies: %d (%d independent)\n", s->nbody, nroot);
+  printf("degrees of freedom: %d\n", m->ndof);
+  printf("states: %d = %d positions + %d velocities + %d magnet/controller + %d sensor\n", m->nx,
+         m->ndof, m->ndof, nzmag, 2 * nsens);
+  printf("total mass: %.6g kg (weight %.6g N)\n", mass, mass * s->scenario.gravity);
+  printf("magnet units: %d, force points: %d; contacts: %d, contact points: %d\n", m->nmag,
+         m->nmagpt, s->ncontact, m->ncpt);
+  printf("output channels: %d\n", m->nchan);
+  mgData* d = mg_data_create(m);
+  if (!d) {
+    fprintf(stderr, "maglev check: out of memory\n");
+    mg_model_free(m);
+    return MG_EXIT_IO;
+  }
+  int it = 0;
+  double res = 0;
+  int st = mg_statics_solve(m, d, 200, 1e-10, &it, &res);
+  if (st == MG_OK)
+    printf("static equilibrium: converged in %d Newton iterations (residual %.3g of weight)\n", it,
+           res);
+  else
+    printf("static equilibrium: %s after %d iterations (residual %.3g of weight); loads below "
+           "are at the last iterate\n",
+           mg_strerror(st), it, res);
+  if (m->nmagpt) {
+    printf("static loads per magnet point:\n");
+    double tot = 0;
+    for (int u = 0; u < m->nmag; u++) {
+      const mgSpecMagnet* mg = &s->mag[u];
+      for (int i = 0; i < mg->npoint; i++) {
+        int p = m->mag_pt0[u] + i;
+        tot += d->fa[p] * mg->axis[2];
+        printf("  %-24s %-14s F0 = %10.6g N   static = %10.6g N   gap = %.6g m%s\n",
+               mg->point_name[i], mg->type->name, mg->F0, d->fa[p], d->kin[p].gap,
+               mg->enabled ? "" : "   (disabled)");
+      }
+    }
+    printf("  vertical sum: %.6g N\n", tot);
+  }
+  if (m->ncpt) {
+    printf("static loads per contact point:\n");
+    for (int k = 0; k < m->ncpt; k++) {
+      const mgChannel* c = NULL;
+      for (int j = 0; j < m->nchan; j++)
+        if (m->chan[j].kind == MG_CH_CONTACT_N && m->chan[j].index == k) c = &m->chan[j];
+      printf("  %-24s N = %10.6g N\n", c ? c->name : "?", d->contact_N[k]);
+    }
+  }
+  mg_data_free(d);
+  mg_model_free(m);
+  return MG_EXIT_OK;
+}

@@ -1,0 +1,115 @@
+/* maglev run MODEL: time simulation writing DIR/timeseries.csv and DIR/summary.json. */
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "cli_common.h"
+#include "commands.h"
+#include "maglev/model.h"
+#include "maglev/recorder.h"
+#include "maglev/sim.h"
+#include "maglev/status.h"
+
+static void help(void) {
+  printf(
+      "usage: maglev run MODEL [--out DIR] [--set name=value]... [--duration T] [--rate HZ]\n\n"
+      "Simulates MODEL with CVODE and writes DIR/timeseries.csv (a header row naming\n"
+      "every channel with its unit, one row per output sample) and DIR/summary.json\n"
+      "(status, message, wall time, solver statistics, min/max/RMS per channel).\n"
+      "Default DIR: out/<model name>. A failed run still leaves complete rows up to\n"
+      "the failure and its status in summary.json; the exit code is then 4.\n");
+}
+
+typedef struct {
+  mgRecorder* rec;
+  mgProgress prog;
+} RunCtx;
+
+static int on_sample(const mgModel* m, const mgData* d, void* ctx) {
+  RunCtx* c = ctx;
+  mg_progress_update(&c->prog, d->t);
+  return mg_recorder_sample(m, d, c->rec);
+}
+
+int cmd_run(int argc, char** argv) {
+  mgCliModelOpts o = {0};
+  const char* outdir = NULL;
+  double duration = -1, rate = -1;
+  for (int i = 1; i < argc; i++) {
+    int r = mg_cli_take_set(argc, argv, &i, &o);
+    if (r < 0) return MG_EXIT_USAGE;
+    if (r) continue;
+    const char* a = argv[i];
+    if (strcmp(a, "--help") == 0 || strcmp(a, "-h") == 0) {
+      help();
+      return MG_EXIT_OK;
+    } else if (strcmp(a, "--out") == 0 && i + 1 < argc) {
+      outdir = argv[++i];
+    } else if (strcmp(a, "--duration") == 0 && i + 1 < argc) {
+      if (mg_cli_double(a, argv[++i], &duration) || duration <= 0) return MG_EXIT_USAGE;
+    } else if (strcmp(a, "--rate") == 0 && i + 1 < argc) {
+      if (mg_cli_double(a, argv[++i], &rate) || rate <= 0) return MG_EXIT_USAGE;
+    } else if (a[0] == '-') {
+      fprintf(stderr, "maglev run: unknown or incomplete option '%s'\n", a);
+      return MG_EXIT_USAGE;
+    } else if (o.model) {
+      fprintf(stderr, "maglev run: only one MODEL\n");
+      return MG_EXIT_USAGE;
+    } else {
+      o.model = a;
+    }
+  }
+  if (!o.model) {
+    fprintf(stderr, "usage: maglev run MODEL [--out DIR] [--set name=value]... [--duration T]\n");
+    return MG_EXIT_USAGE;
+  }
+  char defdir[1024];
+  if (!outdir) {
+    const char* base = strrchr(o.model, '/');
+    base = base ? base + 1 : o.model;
+    snprintf(defdir, sizeof(defdir), "out/%s", base);
+    char* dot = strrchr(defdir, '.');
+    if (dot && dot > defdir + 4) *dot = 0;
+    outdir = defdir;
+  }
+  double w0 = mg_cli_now();
+  char err[1024];
+  mgModel* m = mg_model_load(o.model, o.nset, o.set, err, sizeof(err));
+  if (!m) {
+    fprintf(stderr, "%s\n", err);
+    return MG_EXIT_INPUT;
+  }
+  mgData* d = mg_data_create(m);
+  mgRecorder* rec = d ? mg_recorder_open(m, outdir, err, sizeof(err)) : NULL;
+  if (!rec) {
+    fprintf(stderr, "%s\n", d ? err : "maglev run: out of memory");
+    mg_data_free(d);
+    mg_model_free(m);
+    return MG_EXIT_IO;
+  }
+  mgSimOptions opt = mg_sim_options_default(m);
+  if (duration > 0) opt.t1 = duration;
+  if (rate > 0) opt.rate = rate;
+  RunCtx ctx;
+  memset(&ctx, 0, sizeof(ctx));
+  ctx.rec = rec;
+  mg_progress_init(&ctx.prog, opt.t1);
+  mgSimStats st;
+  char msg[1024];
+  int status = mg_simulate(m, d, &opt, on_sample, &ctx, &st, msg, sizeof(msg));
+  mg_progress_done(&ctx.prog);
+  double wall = mg_cli_now() - w0;
+  int rc = status >= 0 ? MG_EXIT_OK : MG_EXIT_RUN;
+  if (mg_recorder_close(rec, status, msg, &st, wall, err, sizeof(err))) {
+    fprintf(stderr, "%s\n", err);
+    rc = MG_EXIT_IO;
+  }
+  if (status < 0)
+    fprintf(stderr, "maglev run: %s: %s\n", mg_status_key(status), msg);
+  else
+    fprintf(stderr, "maglev run: %s (t = %.6g s, %ld steps, %ld samples, %.3f s wall) -> %s/\n",
+            mg_status_key(status), st.t_end, st.steps, st.samples, wall, outdir);
+  mg_data_free(d);
+  mg_model_free(m);
+  return rc;
+}

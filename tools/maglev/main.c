@@ -1,0 +1,44 @@
+/* maglev: command-line interface. */
+#include <stdio.h>
+#include <string.h>
+
+#include "commands.h"
+
+typedef struct {
+  const char* name;
+  const char* summary;
+  int (*fn)(int, char**);
+} Command;
+
+static const Command commands[] = {
+    {"check", "validate a model; print DOF, states, mass and static loads", cmd_check},
+    {"run", "simulate a model; write timeseries.csv and summary.json", cmd_run},
+};
+#define NCMD ((int)(sizeof(commands) / sizeof(commands[0])))
+
+static void usage(FILE* f) {
+  fprintf(f,
+          "usage: maglev COMMAND [options]\n\n"
+          "maglev simulates maglev vehicle-guideway dynamics from YAML model files.\n\n"
+          "commands:\n");
+  for (int i = 0; i < NCMD; i++) fprintf(f, "  %-14s %s\n", commands[i].name, commands[i].summary);
+  fprintf(f,
+          "\n'maglev COMMAND --help' describes a command. Exit codes: 0 success, 2 usage,\n"
+          "3 invalid input, 4 simulation failure (see summary.json), 5 output error.\n");
+}
+
+int main(int argc, char** argv) {
+  if (argc < 2 || strcmp(argv[1], "--help") == 0 || strcmp(argv[1], "-h") == 0) {
+    usage(argc < 2 ? stderr : stdout);
+    return argc < 2 ? MG_EXIT_USAGE : MG_EXIT_OK;
+  }
+  if (strcmp(argv[1], "--version") == 0) {
+    printf("maglev 0.1.0\n");
+    return MG_EXIT_OK;
+  }
+  for (int i = 0; i < NCMD; i++)
+    if (strcmp(argv[1], commands[i].name) == 0) return commands[i].fn(argc - 1, argv + 1);
+  fprintf(stderr, "maglev: unknown command '%s'\n\n", argv[1]);
+  usage(stderr);
+  return MG_EXIT_USAGE;
+}
