@@ -32,6 +32,7 @@ parameters:
   Ug_is: 0
   Ug_a: 2
   magnets_on: 1          # 0: all magnets disabled (equilibrium on the skids)
+  contacts_on: 1         # 0: skids disabled (free levitation tests)
   # --- geometry (assumptions): magnets at x = +-a_x; levitation magnets at
   # y = +-b_l, guidance magnets at y = +-b_g, all at the height of the CG
   a_x: 1.25
@@ -56,13 +57,15 @@ parameters:
   c_contact: 2e5
   f_contact: 0.3
   z0: -0.0005            # m, initial vertical offset of the frame
+  roll0: 0               # rad, initial roll of the frame
+  pitch0: 0              # rad, initial pitch of the frame
 
 bodies:
   - name: frame
     mass: m_frame
     inertia: [i_x - 4*i_h, i_y - 4*i_h, i_z - 4*i_h]
     dof: all
-    initial: {z: z0}
+    initial: {z: z0, roll: roll0, pitch: pitch0}
   # magnet holders: separate rigid bodies merged with the frame (0-DOF joints)
   - {name: LMagnet_L, mass: m_holder, inertia: [i_h, i_h, i_h], position: [0, b_l, 0]}
   - {name: LMagnet_R, mass: m_holder, inertia: [i_h, i_h, i_h], position: [0, -b_l, 0]}
@@ -156,6 +159,7 @@ contacts:
     stiffness: k_contact
     damping: c_contact
     friction: f_contact
+    enabled: contacts_on
 
 scenario:
   duration: 4

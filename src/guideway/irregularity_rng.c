@@ -79,7 +79,7 @@ static double kcos(double r) {
   p = -1.0 / 40320.0 + z * p;
   p = 1.0 / 720.0 + z * p;
   p = -1.0 / 24.0 + z * p;
-  p = 0.5 - z * p;
+  p = 0.5 + z * p;
   return 1.0 - z * p;
 }
 

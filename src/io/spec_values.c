@@ -138,7 +138,13 @@ int mg_load_bool(mgLoad* L, mgYNode* map, const char* key, int def, int* out) {
     }
   }
   double v;
-  if (mg_load_scalar(L, nd, key, &v)) return -1;
+  char msg[600];
+  if (nd->kind != MG_YSCALAR || mg_load_eval(nd->str, L->par, &v, msg, sizeof(msg)))
+    return mg_yerr(nd, key, L->err, MG_LOAD_ERRSZ,
+                   "expected true, false, yes, no, on, off or a number (got %s%s%s)",
+                   nd->kind == MG_YSCALAR ? "'" : "",
+                   nd->kind == MG_YSCALAR ? nd->str : kind_name(nd),
+                   nd->kind == MG_YSCALAR ? "'" : "");
   *out = v != 0;
   return 0;
 }

@@ -56,9 +56,11 @@ static const mgMagnetParam params[NP] = {
     [P_KD] = {"kd", "V/m", 0, 0, "gap feedback gain (eq. 24)"},
     [P_L1] = {"L1", "1/s", 0, MG_PARAM_NONNEG, "observer gain on the gap (eq. 29)"},
     [P_L2] = {"L2", "1/s^2", 0, MG_PARAM_NONNEG, "observer gain on the gap rate (eq. 29)"},
-    [P_D0] = {"d0", "m", 0, MG_PARAM_NONNEG, "magnet width for ke = 2 G0/(pi d0), 0: no guide force"},
+    [P_D0] = {"d0", "m", 0, MG_PARAM_NONNEG,
+              "magnet width for ke = 2 G0/(pi d0), 0: no guide force"},
     [P_GUIDE] = {"guide", "", 1, MG_PARAM_NONNEG, "1: lateral guide force of eq. 7 (needs d0 > 0)"},
-    [P_DUMAX] = {"dUmax", "V", INFINITY, MG_PARAM_POSITIVE, "limit of the fluctuating voltage |DU|"},
+    [P_DUMAX] = {"dUmax", "V", INFINITY, MG_PARAM_POSITIVE,
+                 "limit of the fluctuating voltage |DU|"},
 };
 
 /* mu0 A0 N0^2 (H m) */
@@ -187,7 +189,7 @@ static int deriv(const mgSpecMagnet* m, double t, const mgMagnetKin* kin, const 
 }
 
 static const mgMagnetChannel channels_list[] = {
-    {"current", "A"},  {"dcurrent", "A"},  {"voltage", "V"},  {"voltage_a", "V"},
+    {"current", "A"},   {"dcurrent", "A"},  {"voltage", "V"}, {"voltage_a", "V"},
     {"voltage_v", "V"}, {"voltage_d", "V"}, {"gap_est", "m"}, {"gaprate_est", "m/s"},
 };
 #define NCH ((int)(sizeof(channels_list) / sizeof(channels_list[0])))

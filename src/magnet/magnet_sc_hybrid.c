@@ -27,8 +27,21 @@
 #define MG_PI 3.14159265358979323846
 
 enum {
-  P_MU0, P_AM, P_NM, P_NSC, P_NN, P_ISC, P_RC,
-  P_U0, P_US, P_UV, P_UIS, P_UA, P_UMAX, P_IINIT, NP
+  P_MU0,
+  P_AM,
+  P_NM,
+  P_NSC,
+  P_NN,
+  P_ISC,
+  P_RC,
+  P_U0,
+  P_US,
+  P_UV,
+  P_UIS,
+  P_UA,
+  P_UMAX,
+  P_IINIT,
+  NP
 };
 
 static const mgMagnetParam params[NP] = {
@@ -115,8 +128,7 @@ static int force(const mgSpecMagnet* m, double t, const mgMagnetKin* kin, const 
 }
 
 /* voltage components [U0, Us dh, Uv h', Uis int, -Ua Z''] and the clamped total */
-static double voltage(const mgSpecMagnet* m, const mgMagnetKin* k, const double* zp,
-                      double* comp) {
+static double voltage(const mgSpecMagnet* m, const mgMagnetKin* k, const double* zp, double* comp) {
   double c[5] = {stationary_voltage(m), m->param[P_US] * (k->gap - m->S0),
                  m->param[P_UV] * k->gapdot, m->param[P_UIS] * zp[1], -m->param[P_UA] * k->accel};
   double u = c[0] + c[1] + c[2] + c[3] + c[4], umax = m->param[P_UMAX];

@@ -24,8 +24,7 @@ int mg_sp_validate(const mgSpecMagnet* m, double i0, const char* model, int* bad
   double u0 = mg_sp_stationary_voltage(m, i0);
   if (!(m->param[MG_SP_UMAX] > fabs(u0))) {
     *bad = MG_SP_UMAX;
-    snprintf(msg, n, "voltage limit %g V must exceed |U0| = %g V", m->param[MG_SP_UMAX],
-             fabs(u0));
+    snprintf(msg, n, "voltage limit %g V must exceed |U0| = %g V", m->param[MG_SP_UMAX], fabs(u0));
     return -1;
   }
   return 0;

@@ -22,6 +22,7 @@ struct mgNewmark {
   double a[8];
   double* keff;   // (ldab x n) Cholesky factor of the effective stiffness
   double* mfac;   // (ldab x n) Cholesky factor of M
+  double* buf;    // (8 n) storage of the vectors below (commit swaps pointers)
   double *Y, *V, *A;     // committed state (n)
   double *Yt, *Vt, *At;  // trial state (n)
   double *r, *t;         // scratch (n)
@@ -57,7 +58,7 @@ void mg_newmark_free(mgNewmark* nm) {
   if (!nm) return;
   free(nm->keff);
   free(nm->mfac);
-  free(nm->Y);
+  free(nm->buf);
   free(nm);
 }
 
@@ -85,8 +86,8 @@ int mg_newmark_create(const mgBandSystem* sys, double dt, const mgNewmarkOptions
   nm->beta = o.beta;
   nm->keff = malloc(nb * sizeof(double));
   nm->mfac = malloc(nb * sizeof(double));
-  nm->Y = calloc(8 * (size_t)n, sizeof(double));
-  if (!nm->keff || !nm->mfac || !nm->Y) {
+  nm->buf = nm->Y = calloc(8 * (size_t)n, sizeof(double));
+  if (!nm->keff || !nm->mfac || !nm->buf) {
     mg_newmark_free(nm);
     return MG_ERR_MEMORY;
   }

@@ -72,7 +72,8 @@ int main(void) {
   double wv = (M_PI / Ls) * (M_PI / Ls) * sqrt(E * 5.2 / (rho * A));
   double wa = (M_PI / (2 * Ls)) * sqrt(E / rho);  // fixed-free axial bar
   check_rel("torsion omega1 = (pi/L) sqrt(GJ/(rho Ip))", nth_mode(st, MG_MODE_TORSION, 0), wt, 1e-3);
-  check_rel("torsion omega2 = 2 omega1", nth_mode(st, MG_MODE_TORSION, 1), 2 * wt, 1e-3);
+  // linear torsion elements, consistent mass: omega_h/omega - 1 = (k h)^2/24 = 1.03e-3 here
+  check_rel("torsion omega2 = 2 omega1", nth_mode(st, MG_MODE_TORSION, 1), 2 * wt, 1.5e-3);
   check_rel("lateral omega1 = (pi/L)^2 sqrt(E Iz/(rho A))", nth_mode(st, MG_MODE_LATERAL, 0), wl, 1e-4);
   check_rel("vertical omega1 = (pi/L)^2 sqrt(E Iy/(rho A))", nth_mode(st, MG_MODE_VERTICAL, 0), wv, 1e-4);
   check_rel("axial omega1 = (pi/2L) sqrt(E/rho)", nth_mode(st, MG_MODE_AXIAL, 0), wa, 1e-3);

@@ -15,9 +15,9 @@
 #define GRAV 9.81
 
 /* proposed seed-000 gains (docs/assumptions.md) */
-#define KA 240.0   /* V s^2/m */
-#define KV 1.02e4  /* V s/m */
-#define KD 1.98e5  /* V/m */
+#define KA 240.0     /* V s^2/m */
+#define KV 1.02e4    /* V s/m */
+#define KD 1.98e5    /* V/m */
 #define OBS_L1 280.0 /* 1/s */
 #define OBS_L2 4.0e4 /* 1/s^2 */
 
@@ -65,7 +65,7 @@ static int rhs(const mgSpecMagnet* m, const double* x, double* xdot) {
   if (rc) return rc;
   double f = 0;
   for (int r = 0; r < m->npoint; r++) f += fa[r];
-  double acc = (f - mass * GRAV) / mass; /* M x'' = sum fa - M g */
+  double acc = (f - mass * GRAV) / mass;                  /* M x'' = sum fa - M g */
   for (int r = 0; r < m->npoint; r++) kin[r].accel = acc; /* ideal accelerometer */
   xdot[0] = x[1];
   xdot[1] = acc;
@@ -133,10 +133,10 @@ int main(void) {
 
   /* hand values, seed 000 Table 1: mu0 A0 N0^2 = 4 pi 1e-7 * 0.383 * 660^2 */
   double c0 = 4e-7 * PI * 0.383 * 660.0 * 660.0, h0 = 0.010, g0 = m.F0;
-  double i0 = 2 * h0 * sqrt(g0 / c0);          /* eq. (3) */
-  double ki = c0 * i0 / (2 * h0 * h0);          /* eq. (4) */
+  double i0 = 2 * h0 * sqrt(g0 / c0);            /* eq. (3) */
+  double ki = c0 * i0 / (2 * h0 * h0);           /* eq. (4) */
   double kh = c0 * i0 * i0 / (2 * h0 * h0 * h0); /* eq. (4) */
-  double L0 = c0 / (2 * h0);                    /* eq. (6) */
+  double L0 = c0 / (2 * h0);                     /* eq. (6) */
   check_rel("G0 = (mc/40 + mb/4) g (N)", g0, 7787.178, 1e-9);
   check_rel("i0 by eq. 3 (A), hand 3.85453", i0, 3.854533, 1e-6);
   check_rel("ki (N/A), hand 4040.53", ki, 4040.5297, 1e-6);
@@ -210,8 +210,9 @@ int main(void) {
     check_true("validate rejects F0 < 0", T->validate(&mb, &bad, msg, sizeof msg) < 0);
     mb = m;
     mb.param[mg_magnet_param_index(T, "i0")] = 1.1 * i0;
-    check_true("validate rejects i0 inconsistent with F0 (eq. 3)",
-               T->validate(&mb, &bad, msg, sizeof msg) < 0 && bad == mg_magnet_param_index(T, "i0"));
+    check_true(
+        "validate rejects i0 inconsistent with F0 (eq. 3)",
+        T->validate(&mb, &bad, msg, sizeof msg) < 0 && bad == mg_magnet_param_index(T, "i0"));
     printf("  message: %s\n", msg);
     mb.param[mg_magnet_param_index(T, "i0")] = i0 * (1 + 1e-4);
     check_true("validate accepts consistent i0", T->validate(&mb, &bad, msg, sizeof msg) == 0);
@@ -266,12 +267,14 @@ int main(void) {
     check_true(what, contains(wr, wi, n, ore, oim, 1e-5));
   }
   double wn = hypot(cre[1], cim[1]);
-  printf("PROPOSAL seed 000: ka = %g V s^2/m, kv = %g V s/m, kd = %g V/m, L1 = %g 1/s, "
-         "L2 = %g 1/s^2\n",
-         KA, KV, KD, OBS_L1, OBS_L2);
-  printf("PROPOSAL 1-DOF: levitation pair zeta = %.4f, f = %.3f Hz; real pole %.2f 1/s; observer "
-         "zeta = %.3f, f = %.3f Hz\n",
-         -cre[1] / wn, wn / (2 * PI), cre[0], -ore / hypot(ore, oim), hypot(ore, oim) / (2 * PI));
+  printf(
+      "PROPOSAL seed 000: ka = %g V s^2/m, kv = %g V s/m, kd = %g V/m, L1 = %g 1/s, "
+      "L2 = %g 1/s^2\n",
+      KA, KV, KD, OBS_L1, OBS_L2);
+  printf(
+      "PROPOSAL 1-DOF: levitation pair zeta = %.4f, f = %.3f Hz; real pole %.2f 1/s; observer "
+      "zeta = %.3f, f = %.3f Hz\n",
+      -cre[1] / wn, wn / (2 * PI), cre[0], -ore / hypot(ore, oim), hypot(ore, oim) / (2 * PI));
   check_true("proposed gains: levitation damping ratio >= 0.6", -cre[1] / wn >= 0.6);
   return mg_check_done();
 }

@@ -31,21 +31,76 @@ typedef struct {
 /* plausible parameter sets (SI) per model; unlisted keys take the defaults */
 static const testcase cases[] = {
     {"spring_damper", 0.0102, 10791.0, +1, 0, 0, {{"kp", 2.385e5}, {"cp", 1.735e3}}},
-    {"single_pole", 0.0102, 10791.0, -1, 1, 1,
-     {{"kappa", 0.0113}, {"R", 1.07}, {"Us", 2000}, {"Uv", 820}, {"Uis", 31.7}, {"Ua", 4.1},
+    {"single_pole",
+     0.0102,
+     10791.0,
+     -1,
+     1,
+     1,
+     {{"kappa", 0.0113},
+      {"R", 1.07},
+      {"Us", 2000},
+      {"Uv", 820},
+      {"Uis", 31.7},
+      {"Ua", 4.1},
       {"Umax", 1000}}},
-    {"u_shaped_a", 0.0081, 9563.0, -1, 1, 1,
-     {{"kappa", 0.0113}, {"R", 1.07}, {"Us", 2000}, {"Uv", 820}, {"Ua", 4.1}, {"Umax", 1000},
+    {"u_shaped_a",
+     0.0081,
+     9563.0,
+     -1,
+     1,
+     1,
+     {{"kappa", 0.0113},
+      {"R", 1.07},
+      {"Us", 2000},
+      {"Uv", 820},
+      {"Ua", 4.1},
+      {"Umax", 1000},
       {"lambda", 0.3}}},
-    {"u_shaped_b", 0.0081, 9563.0, -1, 1, 1,
-     {{"kappa", 0.0113}, {"R", 1.07}, {"Us", 2000}, {"Uv", 820}, {"Ua", 4.1}, {"Umax", 1000},
+    {"u_shaped_b",
+     0.0081,
+     9563.0,
+     -1,
+     1,
+     1,
+     {{"kappa", 0.0113},
+      {"R", 1.07},
+      {"Us", 2000},
+      {"Uv", 820},
+      {"Ua", 4.1},
+      {"Umax", 1000},
       {"lambda", 0.37}}},
-    {"linear_ems", 0.0100, 7787.178, -1, 1, 1,
-     {{"A0", 0.383}, {"N0", 660}, {"R0", 1.6}, {"ka", 240}, {"kv", 1.02e4}, {"kd", 1.98e5},
-      {"L1", 280}, {"L2", 4e4}, {"d0", 0.164}}},
-    {"sc_hybrid", 0.0253, 41370.0, -1, 1, 1,
-     {{"Am", 0.0817}, {"nm", 2}, {"Nsc", 1210}, {"Nn", 97}, {"Rc", 0.43}, {"Us", 3.1e3},
-      {"Uv", 41}, {"Uis", 12}, {"Ua", 0.9}, {"Umax", 400}}},
+    {"linear_ems",
+     0.0100,
+     7787.178,
+     -1,
+     1,
+     1,
+     {{"A0", 0.383},
+      {"N0", 660},
+      {"R0", 1.6},
+      {"ka", 240},
+      {"kv", 1.02e4},
+      {"kd", 1.98e5},
+      {"L1", 280},
+      {"L2", 4e4},
+      {"d0", 0.164}}},
+    {"sc_hybrid",
+     0.0253,
+     41370.0,
+     -1,
+     1,
+     1,
+     {{"Am", 0.0817},
+      {"nm", 2},
+      {"Nsc", 1210},
+      {"Nn", 97},
+      {"Rc", 0.43},
+      {"Us", 3.1e3},
+      {"Uv", 41},
+      {"Uis", 12},
+      {"Ua", 0.9},
+      {"Umax", 400}}},
 };
 #define NCASE ((int)(sizeof(cases) / sizeof(cases[0])))
 
@@ -87,6 +142,13 @@ static void nominal(const mgSpecMagnet* m, mgMagnetKin* kin) {
   }
 }
 
+/* the loader's common magnet keys (mirror of src/io/spec_load_magnets.c):
+ * a model key must not shadow one of them */
+static const char* const common_keys[] = {
+    "name",    "model", "body",   "point",  "points", "point_names",   "axis",
+    "lateral", "cant",  "S0",     "F0",     "length", "lateral_shift", "line",
+    "enabled", "accel", "sensor", "repeat", NULL};
+
 static void check_params(const mgMagnetType* t) {
   char w[256];
   snprintf(w, sizeof w, "%s: nparam %d within 0..%d", t->name, t->nparam, MG_MAGNET_PARAM_MAX);
@@ -103,6 +165,11 @@ static void check_params(const mgMagnetType* t) {
       ok = 0;
       printf("  %s: duplicate key %s\n", t->name, p->key);
     }
+    for (int j = 0; common_keys[j]; j++)
+      if (strcmp(p->key, common_keys[j]) == 0) {
+        ok = 0;
+        printf("  %s: key %s clashes with a common magnet key\n", t->name, p->key);
+      }
     if (strlen(p->key) >= 16) {
       ok = 0;
       printf("  %s: key %s longer than 15 characters\n", t->name, p->key);
@@ -115,7 +182,8 @@ static void check_params(const mgMagnetType* t) {
       printf("  %s: default of %s = %g violates its flags\n", t->name, p->key, d);
     }
   }
-  snprintf(w, sizeof w, "%s: parameter table (keys unique and short, units, docs, defaults)",
+  snprintf(w, sizeof w,
+           "%s: parameter table (keys unique, short, not common keys; units, docs, defaults)",
            t->name);
   check_true(w, ok);
 }
@@ -231,8 +299,8 @@ static void check_point_count(const mgMagnetType* t, const testcase* c, int np) 
       if (fl[i] != 0) none = 0;
       if (!(fl[i] * kin[i].shift < 0)) restoring = 0;
     }
-    snprintf(w, sizeof w, "%s[%d]: has_lateral = %d agrees with fl at a shift (restoring)",
-             t->name, np, t->has_lateral);
+    snprintf(w, sizeof w, "%s[%d]: has_lateral = %d agrees with fl at a shift (restoring)", t->name,
+             np, t->has_lateral);
     check_true(w, t->has_lateral ? restoring : none);
   }
 

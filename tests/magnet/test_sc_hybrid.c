@@ -132,9 +132,9 @@ int main(void) {
     m3.param[P("U0")] = NAN; /* default U0 = Rc i_nom of the 3-magnet module */
     T->deriv(&m3, 0, &k, zz, zd3);
     double inom3 = (2 * GAP0 * sqrt(FORCE0 / (MU0 * AM * 3)) - NSC * isc) / NN;
-    double didt3 = (u + RC * inom3 - RC * i +
-                    MU0 * AM * NN * (NSC * isc + NN * i) / (2 * h * h) * hd) /
-                   (MU0 * AM * NN * NN / (2 * h));
+    double didt3 =
+        (u + RC * inom3 - RC * i + MU0 * AM * NN * (NSC * isc + NN * i) / (2 * h * h) * hd) /
+        (MU0 * AM * NN * NN / (2 * h));
     check_rel("nm = 3, given Isc: di/dt by hand (U0 = Rc i_nom)", zd3[0], didt3, 1e-12);
   }
 

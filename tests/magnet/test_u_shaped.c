@@ -176,7 +176,7 @@ int main(void) {
   {
     double i0 = 10.0, f = KAPPA * pow(i0 / NS0, 2);
     mgSpecMagnet mb1, mb2;
-    make(tb, lamA, &mb1);        /* Variant 1: lambda_B = lambda_A */
+    make(tb, lamA, &mb1);               /* Variant 1: lambda_B = lambda_A */
     make(tb, PI * PI / 8 * lamA, &mb2); /* Variant 2: lambda_B = 1.234 lambda_A */
     double h = 1e-9;
     double ka_ = -(fl_at(ta, &ma, NS0, h, i0) - fl_at(ta, &ma, NS0, -h, i0)) / (2 * h);
@@ -190,8 +190,7 @@ int main(void) {
               fl_at(tb, &mb2, NS0, yb, i0), fl_at(ta, &ma, NS0, yb, i0), 1e-2);
     double y2 = 2e-3, fa2 = fl_at(ta, &ma, NS0, y2, i0);
     double e1 = fl_at(tb, &mb1, NS0, y2, i0) / fa2 - 1, e2 = fl_at(tb, &mb2, NS0, y2, i0) / fa2 - 1;
-    printf("  y = 2 mm: Variant 1 %+.2f %%, Variant 2 %+.2f %% from Model A\n", 100 * e1,
-           100 * e2);
+    printf("  y = 2 mm: Variant 1 %+.2f %%, Variant 2 %+.2f %% from Model A\n", 100 * e1, 100 * e2);
     check_true("y = 2 mm (y/S = 0.25): Variant 2 closer to Model A than Variant 1",
                fabs(e2) < fabs(e1));
     check_abs("y = 2 mm: Variant 2 within 6 % of Model A", e2, 0, 0.06);
@@ -212,9 +211,8 @@ int main(void) {
     char msg[200];
     mgSpecMagnet mx = ma;
     mx.param[mg_magnet_param_index(ta, "Umax")] = 1.0;
-    check_true("validate rejects Umax <= |U0|",
-               ta->validate(&mx, &bad, msg, sizeof msg) < 0 &&
-                   bad == mg_magnet_param_index(ta, "Umax"));
+    check_true("validate rejects Umax <= |U0|", ta->validate(&mx, &bad, msg, sizeof msg) < 0 &&
+                                                    bad == mg_magnet_param_index(ta, "Umax"));
     printf("  message: %s\n", msg);
     mx = mb;
     mx.F0 = 0;

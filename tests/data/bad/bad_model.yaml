@@ -1,0 +1,9 @@
+scenario: {duration: 1}
+bodies:
+  - {name: frame, mass: 5, dof: [z]}
+magnets:
+  - name: lev
+    model: single_pol
+    body: frame
+    point: [0, 0, 0]
+    S0: 0.01

@@ -1,0 +1,10 @@
+scenario: {duration: 1}
+bodies:
+  - {name: frame, mass: 5, dof: [z]}
+magnets:
+  - name: lev
+    model: spring_damper
+    body: frame
+    point: [0, 0, 0]
+    kp: 1e5
+    S0: 0

@@ -1,0 +1,3 @@
+scenario: {duration: 1}
+include:
+  - file: cycle_b.yaml

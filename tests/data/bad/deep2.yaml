@@ -1,0 +1,1 @@
+include: [deep3.yaml]

@@ -1,0 +1,1 @@
+include: [deep6.yaml]

@@ -1,0 +1,1 @@
+include: [deep8.yaml]

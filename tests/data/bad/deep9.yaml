@@ -1,0 +1,1 @@
+bodies: [{name: frame, mass: 1, dof: [z]}]

@@ -1,0 +1,3 @@
+scenario: {duration: 1}
+vehicles:
+  - {name: train, direction: 2}

@@ -1,0 +1,3 @@
+parameters: {mass: 1}
+bodies:
+  - {name: frame, mass: mass, dof: [z]}

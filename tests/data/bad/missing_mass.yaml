@@ -1,0 +1,4 @@
+scenario: {duration: 1}
+bodies:
+  - name: frame
+    dof: [z]

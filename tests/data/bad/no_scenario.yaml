@@ -1,0 +1,2 @@
+bodies:
+  - {name: frame, mass: 5, dof: [z]}

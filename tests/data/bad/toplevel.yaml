@@ -1,0 +1,3 @@
+scenario: {duration: 1}
+bodys:
+  - {name: frame, mass: 1}

@@ -1,0 +1,3 @@
+track:
+  type: elastic
+scenario: {duration: 1}

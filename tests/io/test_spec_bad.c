@@ -1,0 +1,131 @@
+/* Every malformed model file under tests/data/bad/ must fail to load with
+ * exactly the expected `file:line:column: key: message`. */
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "check.h"
+#include "maglev/spec.h"
+
+#define DIR MG_SOURCE_DIR "/tests/data/bad/"
+
+typedef struct {
+  const char* file;
+  const char* expected;
+} Case;
+
+static const Case cases[] = {
+    {"syntax.yaml",
+     "syntax.yaml:5:1: YAML syntax error: did not find expected ',' or ']' while parsing a flow "
+     "sequence"},
+    {"typo.yaml", "typo.yaml:6:5: masss: unknown key in body 'frame' (did you mean 'mass'?)"},
+    {"toplevel.yaml", "toplevel.yaml:2:1: bodys: unknown key in model file (did you mean 'bodies'?)"},
+    {"bad_mass.yaml", "bad_mass.yaml:4:11: mass: must be > 0 (got -3)"},
+    {"missing_mass.yaml", "missing_mass.yaml:3:5: mass: required key missing in body 'frame'"},
+    {"bad_inertia.yaml", "bad_inertia.yaml:5:20: inertia: component 2 must be > 0 (got 0)"},
+    {"bad_s0.yaml", "bad_s0.yaml:10:9: S0: must be > 0 (got 0)"},
+    {"neg_stiffness.yaml",
+     "neg_stiffness.yaml:9:20: stiffness: component 2 must be >= 0 (got -5)"},
+    {"undef_param.yaml", "undef_param.yaml:3:6: k: undefined parameter 'kz' in 'kz*2'"},
+    {"param_cycle.yaml",
+     "param_cycle.yaml:2:6: a: circular parameter definition a -> b -> c -> a"},
+    {"bad_ref.yaml", "bad_ref.yaml:9:12: body2: unknown body 'bogy' (did you mean 'bogie'?)"},
+    {"bad_model.yaml",
+     "bad_model.yaml:6:12: model: unknown magnet model 'single_pol' (did you mean "
+     "'single_pole'?)"},
+    {"bad_kappa.yaml", "bad_kappa.yaml:11:12: kappa: must be > 0 (got 0)"},
+    {"neg_r.yaml", "neg_r.yaml:12:8: R: must be >= 0 (got -0.5)"},
+    {"umax.yaml", "umax.yaml:14:11: Umax: voltage limit 15 V must exceed |U0| = 20 V"},
+    {"no_f0.yaml", "no_f0.yaml:5:5: lev: single_pole magnet needs F0 > 0 (got 0)"},
+    {"cant.yaml", "cant.yaml:10:11: cant: must be in (-90, 90) degrees (got 90)"},
+    {"bad_dof.yaml", "bad_dof.yaml:6:14: dof: unknown degree of freedom 'rol' (did you mean 'roll'?)"},
+    {"dup_name.yaml",
+     "dup_name.yaml:4:12: name: duplicate body name 'frame' (first at dup_name.yaml:3)"},
+    {"repeat0.yaml", "repeat0.yaml:5:21: count: must be a positive integer (got 0)"},
+    {"profile.yaml",
+     "profile.yaml:5:33: profile: time must be strictly increasing (t = 1.5 after t = 2)"},
+    {"vec_len.yaml", "vec_len.yaml:6:15: position: expected a list of 3 numbers, got 2 items"},
+    {"cycle_a.yaml",
+     "cycle_b.yaml:2:11: file: include cycle: cycle_a.yaml -> cycle_b.yaml -> cycle_a.yaml"},
+    {"deep0.yaml", "deep8.yaml:1:11: file: includes nested deeper than 8"},
+    {"zero_axis.yaml", "zero_axis.yaml:9:11: axis: zero direction vector"},
+    {"nonnumeric.yaml", "nonnumeric.yaml:4:11: mass: cannot parse expression '12 kg'"},
+    {"wrong_type.yaml",
+     "wrong_type.yaml:4:11: mass: expected a number or expression, got a list"},
+    {"lateral.yaml",
+     "lateral.yaml:10:14: lateral: must be perpendicular to axis (axis . lateral = 0.707107)"},
+    {"rigid_key.yaml", "rigid_key.yaml:9:5: stiffness: unknown key in rigid connection 'fix'"},
+    {"bad_line.yaml", "bad_line.yaml:13:11: line: unknown line 'rigth' (did you mean 'right'?)"},
+    {"track_type.yaml", "track_type.yaml:2:9: type: unknown value 'elastic' (allowed: rigid)"},
+    {"inc_param.yaml",
+     "inc_param.yaml:4:18: mas: not a parameter of 'inc_param_sub.yaml' (did you mean 'mass'?)"},
+    {"dup_point.yaml",
+     "dup_point.yaml:16:23: point_names: duplicate magnet point name 'p1' (used by magnet 'a')"},
+    {"bad_name.yaml",
+     "bad_name.yaml:3:12: name: invalid name 'front bogie' (allowed characters: A-Z a-z 0-9 _ . -)"},
+    {"no_scenario.yaml", "no_scenario.yaml:1:1: scenario: required key missing in model file"},
+    {"bad_bool.yaml",
+     "bad_bool.yaml:9:14: enabled: expected true, false, yes, no, on, off or a number (got "
+     "'maybe')"},
+    {"bad_index.yaml",
+     "bad_index.yaml:11:12: body2: substitution {q/2} must be an integer (got 0.5)"},
+    {"two_points.yaml",
+     "two_points.yaml:8:13: points: model single_pole takes 1 point per magnet (got 2)"},
+    {"magnet_key.yaml",
+     "magnet_key.yaml:11:5: kapa: unknown key in magnet 'lev' (model single_pole) (did you mean "
+     "'kappa'?)"},
+    {"direction.yaml", "direction.yaml:3:30: direction: must be 1 or -1 (got 2)"},
+    {"missing.yaml", "missing.yaml: cannot open file"},
+};
+
+/* remove every occurrence of the data directory from a message */
+static void strip_dir(char* s) {
+  size_t dl = strlen(DIR);
+  char* p;
+  while ((p = strstr(s, DIR)) != NULL) memmove(p, p + dl, strlen(p + dl) + 1);
+}
+
+static void expect_fail(const char* what, const char* file, int nset, const char* const* set,
+                        const char* expected) {
+  char path[1024], err[1024];
+  snprintf(path, sizeof(path), "%s%s", DIR, file);
+  mgSpec* s = mg_spec_load(path, nset, set, err, sizeof(err));
+  if (s) {
+    check_str(what, "(loaded without error)", expected);
+    mg_spec_free(s);
+    return;
+  }
+  strip_dir(err);
+  check_str(what, err, expected);
+}
+
+int main(void) {
+  int n = (int)(sizeof(cases) / sizeof(cases[0]));
+  for (int i = 0; i < n; i++) expect_fail(cases[i].file, cases[i].file, 0, NULL, cases[i].expected);
+
+  /* --set errors (C-level calls) */
+  const char* s1[] = {"m_cr=5"};
+  expect_fail("--set unknown", "set_base.yaml", 1, s1,
+              "--set: unknown parameter 'm_cr' (did you mean 'm_car'?)");
+  const char* s2[] = {"k"};
+  expect_fail("--set syntax", "set_base.yaml", 1, s2, "--set: expected name=value (got 'k')");
+  const char* s3[] = {"m_car=3", "k=zz*2"};
+  expect_fail("--set undefined", "set_base.yaml", 2, s3,
+              "--set: k: undefined parameter 'zz' in 'zz*2'");
+  const char* s4[] = {"m_car=-2"};
+  expect_fail("--set propagates", "set_base.yaml", 1, s4,
+              "set_base.yaml:7:23: mass: must be > 0 (got -2)");
+
+  /* the base file itself is valid; tiny and NULL error buffers are safe */
+  char path[1024], tiny[8];
+  snprintf(path, sizeof(path), "%s%s", DIR, "set_base.yaml");
+  mgSpec* s = mg_spec_load(path, 0, NULL, tiny, sizeof(tiny));
+  check_true("set_base.yaml loads", s != NULL);
+  mg_spec_free(s);
+  snprintf(path, sizeof(path), "%s%s", DIR, "bad_mass.yaml");
+  s = mg_spec_load(path, 0, NULL, tiny, sizeof(tiny));
+  check_true("truncated message is terminated", !s && strlen(tiny) == sizeof(tiny) - 1);
+  s = mg_spec_load(path, 0, NULL, NULL, 0);
+  check_true("NULL error buffer", s == NULL);
+  return mg_check_done();
+}
