@@ -39,6 +39,8 @@ find_library(LAPACKE_LIB lapacke REQUIRED)
 find_library(OPENBLAS_LIB openblas REQUIRED)
 find_path(FFTW_INCLUDE_DIR fftw3.h REQUIRED)
 find_library(FFTW_LIB fftw3 REQUIRED)
+find_path(PLPLOT_INCLUDE_DIR plplot.h PATH_SUFFIXES plplot REQUIRED)
+find_library(PLPLOT_LIB plplot REQUIRED)
 find_library(M_LIB m REQUIRED)
 
 file(GLOB_RECURSE MAGLEV_SOURCES CONFIGURE_DEPENDS src/*.c)
@@ -47,10 +49,10 @@ add_library(maglev::maglev ALIAS maglev)
 target_include_directories(maglev
   PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src ${SUNDIALS_INCLUDE_DIR} ${YAML_INCLUDE_DIR}
-          ${MATHEVAL_INCLUDE_DIR} ${LAPACKE_INCLUDE_DIR} ${FFTW_INCLUDE_DIR})
+          ${MATHEVAL_INCLUDE_DIR} ${LAPACKE_INCLUDE_DIR} ${FFTW_INCLUDE_DIR} ${PLPLOT_INCLUDE_DIR})
 target_compile_options(maglev PRIVATE ${MAGLEV_WARNINGS})
 target_link_libraries(maglev PRIVATE ${SUNDIALS_LIBS} ${YAML_LIB} ${MATHEVAL_LIB}
-                      ${LAPACKE_LIB} ${OPENBLAS_LIB} ${FFTW_LIB} PUBLIC ${M_LIB})
+                      ${LAPACKE_LIB} ${OPENBLAS_LIB} ${FFTW_LIB} ${PLPLOT_LIB} PUBLIC ${M_LIB})
 
 file(GLOB MAGLEV_CLI_SOURCES CONFIGURE_DEPENDS tools/maglev/*.c)
 add_executable(maglev_cli ${MAGLEV_CLI_SOURCES})

@@ -111,8 +111,8 @@ int main(int argc, char** argv) {
   printf("max |Phi_taylor - Phi_pade| / max |Phi|: %.3g\n", diff / scale);
   printf("precompute x %d (Taylor):  %.3f ms\n", NCAR, 1e3 * t_six);
   printf("step, 1 car:  %.3f us (%d steps)\n", 1e6 * t_step1, nsteps);
-  printf("step, %d cars: %.3f us per step of all %d (%.3f us per car)\n", NCAR, 1e6 * t_step6,
-         NCAR, 1e6 * t_step6 / NCAR);
+  printf("step, %d cars: %.3f us per step of all %d (%.3f us per car)\n", NCAR, 1e6 * t_step6, NCAR,
+         1e6 * t_step6 / NCAR);
   printf("(checksum %.6g)\n", chk);
   for (int c = 0; c < NCAR; c++) mg_pim_free(car[c]);
   free(A);

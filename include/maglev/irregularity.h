@@ -160,7 +160,7 @@ int mg_irr_harmonics(const mgIrregularity* r, const double** amp, const double**
                      const double** phase);
 
 /* Write (chainage, value) rows at the table nodes, "%.17g", header comment
- * `# chainage [m], <label> [m]`. Returns 0, or -1 with a reason in err. */
+ * `# chainage [m], <label>` (label with its unit, e.g. "elevation [m]"). Returns 0, or -1. */
 int mg_irr_write_csv(const mgIrregularity* r, const char* path, const char* label, char* err,
                      size_t errsz);
 

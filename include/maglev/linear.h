@@ -66,23 +66,23 @@ int mg_eig_unstable(int n, const double* wr, const double* wi, double tol, int* 
 #define MG_MODE_NDOM 4
 
 typedef enum mgtModeSort {
-  MG_MODE_SORT_FREQ = 0,    /* oscillatory modes by frequency, then real ones by rate */
-  MG_MODE_SORT_REAL = 1,    /* by real part, largest (least stable) first */
-  MG_MODE_SORT_DAMPING = 2  /* by damping ratio, smallest first */
+  MG_MODE_SORT_FREQ = 0,   /* oscillatory modes by frequency, then real ones by rate */
+  MG_MODE_SORT_REAL = 1,   /* by real part, largest (least stable) first */
+  MG_MODE_SORT_DAMPING = 2 /* by damping ratio, smallest first */
 } mgtModeSort;
 
 /* One mode: a real eigenvalue or a complex pair (reported with im > 0). */
 typedef struct mgMode {
-  double re;              /* 1/s, real part of the eigenvalue */
-  double im;              /* rad/s, imaginary part (>= 0) */
-  double freq_hz;         /* Hz, |im| / (2 pi) */
-  double damping;         /* -re / |lambda|; real modes: +1 decaying, -1 growing */
-  double tau;             /* s, time constant 1 / |re| (INFINITY if re = 0) */
-  int is_pair;            /* 1 for a complex pair */
-  int eig_index;          /* index into the eigenvalue arrays */
-  int ndom;               /* number of dominant states listed (<= MG_MODE_NDOM) */
-  int dom_state[MG_MODE_NDOM];  /* state indices, largest |v_i| first */
-  double dom_mag[MG_MODE_NDOM]; /* |v_i| / max_k |v_k| */
+  double re;                      /* 1/s, real part of the eigenvalue */
+  double im;                      /* rad/s, imaginary part (>= 0) */
+  double freq_hz;                 /* Hz, |im| / (2 pi) */
+  double damping;                 /* -re / |lambda|; real modes: +1 decaying, -1 growing */
+  double tau;                     /* s, time constant 1 / |re| (INFINITY if re = 0) */
+  int is_pair;                    /* 1 for a complex pair */
+  int eig_index;                  /* index into the eigenvalue arrays */
+  int ndom;                       /* number of dominant states listed (<= MG_MODE_NDOM) */
+  int dom_state[MG_MODE_NDOM];    /* state indices, largest |v_i| first */
+  double dom_mag[MG_MODE_NDOM];   /* |v_i| / max_k |v_k| */
   double dom_share[MG_MODE_NDOM]; /* |v_i|^2 / sum_k |v_k|^2 */
 } mgMode;
 
@@ -103,8 +103,8 @@ int mg_modes_write(FILE* fp, const mgMode* modes, int nmodes, const char* const*
 /* ------------------------------------------------------------- matrix files */
 
 /* Write A (nrow x ncol, column-major) as dense text, one row per line, %.17g
- * (NaN, Inf, -Inf spelled so), readable by MATLAB/Octave `load`. Returns MG_OK, MG_ERR_INPUT or MG_ERR_IO
- * (message with the path in err). */
+ * (NaN, Inf, -Inf spelled so), readable by MATLAB/Octave `load`. Returns MG_OK, MG_ERR_INPUT or
+ * MG_ERR_IO (message with the path in err). */
 int mg_matrix_write_txt(const char* path, int nrow, int ncol, const double* A, char* err,
                         size_t errsz);
 
@@ -122,17 +122,17 @@ int mg_matrix_read_mtx(const char* path, int nrow, int ncol, double* A, char* er
 /* ------------------------------------------------------------- root locus */
 
 typedef struct mgRootLocus {
-  int n;                  /* system order */
-  int npts;               /* number of parameter values */
-  int nfilled;            /* parameter values computed by the last sweep */
-  double* p;              /* (npts) parameter values */
-  double* re;             /* (n x npts) branch-major: re[b * npts + k], 1/s */
-  double* im;             /* (n x npts) branch-major, rad/s */
-  double* A;              /* (n x n) scratch for the builder */
-  double* wr;             /* (n) scratch eigenvalues */
-  double* wi;             /* (n) */
-  double* work;           /* mg_eig_work_size(n) */
-  int* used;              /* (n) matching scratch */
+  int n;        /* system order */
+  int npts;     /* number of parameter values */
+  int nfilled;  /* parameter values computed by the last sweep */
+  double* p;    /* (npts) parameter values */
+  double* re;   /* (n x npts) branch-major: re[b * npts + k], 1/s */
+  double* im;   /* (n x npts) branch-major, rad/s */
+  double* A;    /* (n x n) scratch for the builder */
+  double* wr;   /* (n) scratch eigenvalues */
+  double* wi;   /* (n) */
+  double* work; /* mg_eig_work_size(n) */
+  int* used;    /* (n) matching scratch */
 } mgRootLocus;
 
 /* Allocate a root locus of order n over npts >= 2 parameter values.

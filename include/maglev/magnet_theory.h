@@ -20,37 +20,37 @@ extern "C" {
 
 /* Specified parameters (SI units). */
 typedef struct mgMagnetTheoryInput {
-  double S0;     /* m, nominal gap */
-  double F0;     /* N, force at the nominal gap (the supported weight) */
-  double m;      /* kg, magnet mass */
-  double kappa;  /* N m^2 / A^2, magnet constant of F = kappa (I/S)^2 */
-  double R;      /* Ohm, coil resistance */
-  double U0;     /* V, stationary voltage; <= 0 or NaN: nominal R I0 */
-  double Us;     /* V/m, gap control factor */
-  double Uv;     /* V s/m, gap-velocity control factor */
-  double Ua;     /* V s^2/m, acceleration control factor */
+  double S0;    /* m, nominal gap */
+  double F0;    /* N, force at the nominal gap (the supported weight) */
+  double m;     /* kg, magnet mass */
+  double kappa; /* N m^2 / A^2, magnet constant of F = kappa (I/S)^2 */
+  double R;     /* Ohm, coil resistance */
+  double U0;    /* V, stationary voltage; <= 0 or NaN: nominal R I0 */
+  double Us;    /* V/m, gap control factor */
+  double Uv;    /* V s/m, gap-velocity control factor */
+  double Ua;    /* V s^2/m, acceleration control factor */
 } mgMagnetTheoryInput;
 
 /* Estimated values (seed 004 Fig. 29.48) and the cubic's roots. */
 typedef struct mgMagnetTheory {
-  double I0;       /* A, S0 sqrt(F0/kappa) */
-  double U0;       /* V, voltage used: R I0 unless specified */
-  double L0;       /* H, 2 kappa / S0 */
-  double T;        /* s, sqrt(m S0 / (2 F0)) */
-  double Ti;       /* s, L0 / R */
-  double Us_star;  /* V/m, U0 / S0 */
-  double Uv_star;  /* V s/m, U0 T kv* / S0 */
-  double Ua_star;  /* V s^2/m, U0 T^2 / S0 */
-  double ks;       /* Us S0 / U0 */
-  double kv;       /* Uv S0 / (U0 T) */
-  double ka;       /* Ua S0 / (U0 T^2) */
-  double kv_star;  /* Ti (ks - 1) / (T (1 + ka)) */
-  double a[4];     /* a0..a3: T^2 Ti, T^2 (1+ka), kv T, ks - 1 */
+  double I0;         /* A, S0 sqrt(F0/kappa) */
+  double U0;         /* V, voltage used: R I0 unless specified */
+  double L0;         /* H, 2 kappa / S0 */
+  double T;          /* s, sqrt(m S0 / (2 F0)) */
+  double Ti;         /* s, L0 / R */
+  double Us_star;    /* V/m, U0 / S0 */
+  double Uv_star;    /* V s/m, U0 T kv* / S0 */
+  double Ua_star;    /* V s^2/m, U0 T^2 / S0 */
+  double ks;         /* Us S0 / U0 */
+  double kv;         /* Uv S0 / (U0 T) */
+  double ka;         /* Ua S0 / (U0 T^2) */
+  double kv_star;    /* Ti (ks - 1) / (T (1 + ka)) */
+  double a[4];       /* a0..a3: T^2 Ti, T^2 (1+ka), kv T, ks - 1 */
   double root_re[3]; /* 1/s, roots of the cubic: real root(s) first, then the pair */
   double root_im[3]; /* 1/s, imaginary parts (pair: +, -) */
-  int nreal;       /* number of real roots (1 or 3) */
-  double max_re;   /* 1/s, largest real part (> 0: unstable) */
-  int stable;      /* 1 if all Hurwitz conditions hold */
+  int nreal;         /* number of real roots (1 or 3) */
+  double max_re;     /* 1/s, largest real part (> 0: unstable) */
+  int stable;        /* 1 if all Hurwitz conditions hold */
 } mgMagnetTheory;
 
 /* Compute the table and the roots. Returns MG_OK, MG_ERR_INPUT (a parameter

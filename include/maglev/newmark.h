@@ -43,12 +43,14 @@ void mg_newmark_free(mgNewmark* nm);
 
 /* Set the committed state: Y, V (NULL = 0) and A from equilibrium
  * M A = f - C V - K Y (f NULL = 0). Uses the mass factor from creation.
- * Also resets the step counter. Returns MG_OK or MG_ERR_LAPACK. */
+ * Also resets the step counter (use it to reset a recycled span, seed 003).
+ * Returns MG_OK or MG_ERR_NONFINITE. */
 int mg_newmark_set_state(mgNewmark* nm, const double* Y, const double* V, const double* f);
 
 /* Trial step with the force at the end of the step f_next (n): computes the
  * trial Y, V, A without committing; copies the trial Y into Y_next if not
- * NULL. May be called repeatedly. Returns MG_OK or MG_ERR_LAPACK. */
+ * NULL. May be called repeatedly. Returns MG_OK, or MG_ERR_NONFINITE (NaN/Inf in
+ * the trial; the committed state is kept and commit is refused). */
 int mg_newmark_predict(mgNewmark* nm, const double* f_next, double* Y_next);
 
 /* Accept the last trial step. Returns MG_OK, or MG_ERR_INPUT without trial. */

@@ -33,29 +33,29 @@ extern "C" {
 #endif
 
 typedef enum mgtPimCore {
-  MG_PIM_TAYLOR = 0,  /* Zhong: 2^N scaling, Taylor core on e^{M tau} - I */
-  MG_PIM_PADE13 = 1   /* Higham 2005: scaling and squaring, [13/13] Pade */
+  MG_PIM_TAYLOR = 0, /* Zhong: 2^N scaling, Taylor core on e^{M tau} - I */
+  MG_PIM_PADE13 = 1  /* Higham 2005: scaling and squaring, [13/13] Pade */
 } mgtPimCore;
 
 typedef struct mgPimOptions {
-  mgtPimCore core;      /* default MG_PIM_TAYLOR */
-  int nsquare;          /* Taylor core: number N of squarings, default 20 */
-  int taylor_order;     /* Taylor core: order of the series for T_a, default 4 (1..12) */
-  double taylor_norm;   /* Taylor core: N is raised until ||M tau||_1 <= taylor_norm,
-                           default 1e-3 (never lowered below nsquare) */
+  mgtPimCore core;    /* default MG_PIM_TAYLOR */
+  int nsquare;        /* Taylor core: number N of squarings, default 20 */
+  int taylor_order;   /* Taylor core: order of the series for T_a, default 4 (1..12) */
+  double taylor_norm; /* Taylor core: N is raised until ||M tau||_1 <= taylor_norm,
+                         default 1e-3 (never lowered below nsquare) */
 } mgPimOptions;
 
 /* Precomputed propagator of one (A, B, dt): the workspace of the step. */
 typedef struct mgPim {
-  int n;                /* number of states */
-  int m;                /* number of inputs (may be 0) */
-  double dt;            /* s, step */
-  int nsquare_used;     /* squarings used by the last setup */
-  double* Phi;          /* (n x n) e^{A dt} */
-  double* G0;           /* (n x m) Gamma0 B, s */
-  double* G1;           /* (n x m) Gamma1 B / dt, s */
-  double* scratch;      /* setup scratch, (n+2m)^2 x 9 doubles + ints, owned */
-  int* ipiv;            /* (n+2m) pivots of the Pade solve, owned */
+  int n;            /* number of states */
+  int m;            /* number of inputs (may be 0) */
+  double dt;        /* s, step */
+  int nsquare_used; /* squarings used by the last setup */
+  double* Phi;      /* (n x n) e^{A dt} */
+  double* G0;       /* (n x m) Gamma0 B, s */
+  double* G1;       /* (n x m) Gamma1 B / dt, s */
+  double* scratch;  /* setup scratch, (n+2m)^2 x 9 doubles + ints, owned */
+  int* ipiv;        /* (n+2m) pivots of the Pade solve, owned */
 } mgPim;
 
 /* Fill the options with their defaults. */
@@ -80,8 +80,8 @@ size_t mg_pim_work_size(const mgPim* p);
 /* One step: xnext = Phi x + G0 u0 + G1 (u1 - u0), with u0 = u(t_n) and
  * u1 = u(t_n + dt) (m each, may be NULL when m = 0). xnext must not alias x.
  * Uses only dgemv and no allocation. Returns MG_OK or MG_ERR_INPUT. */
-int mg_pim_step(const mgPim* p, const double* x, const double* u0, const double* u1,
-                double* xnext, double* work);
+int mg_pim_step(const mgPim* p, const double* x, const double* u0, const double* u1, double* xnext,
+                double* work);
 
 #ifdef __cplusplus
 }

@@ -130,6 +130,7 @@ magnets:
     Uv: Ug_v
     Uis: Ug_is
     Ua: Ug_a
+    mass: m_total/4      # lateral mass per guidance magnet, for the estimates
     enabled: magnets_on
   - name: GMagnet_R{k}
     repeat: {count: 2, index: k}
@@ -146,6 +147,7 @@ magnets:
     Uv: Ug_v
     Uis: Ug_is
     Ua: Ug_a
+    mass: m_total/4      # lateral mass per guidance magnet, for the estimates
     enabled: magnets_on
 
 contacts:

@@ -29,9 +29,9 @@ int mg_eig(int n, const double* A, double* wr, double* wi, double* vr, double* w
   double* a = work;
   memcpy(a, A, sizeof(double) * nn);
   double dummy = 0;
-  lapack_int info = LAPACKE_dgeev_work(LAPACK_COL_MAJOR, 'N', vr ? 'V' : 'N', n, a, n, wr, wi,
-                                       &dummy, 1, vr ? vr : &dummy, vr ? n : 1, work + nn,
-                                       (lapack_int)geev_lwork(n));
+  lapack_int info =
+      LAPACKE_dgeev_work(LAPACK_COL_MAJOR, 'N', vr ? 'V' : 'N', n, a, n, wr, wi, &dummy, 1,
+                         vr ? vr : &dummy, vr ? n : 1, work + nn, (lapack_int)geev_lwork(n));
   return info == 0 ? MG_OK : MG_ERR_LAPACK;
 }
 
@@ -146,8 +146,8 @@ int mg_modes_write(FILE* fp, const mgMode* modes, int nmodes, const char* const*
     return MG_ERR_IO;
   for (int k = 0; k < nmodes; k++) {
     const mgMode* md = &modes[k];
-    if (fprintf(fp, "%4d %14.6g %14.6g %12.6g %10.4f %12.6g ", k + 1, md->re, md->im,
-                md->freq_hz, md->damping, md->tau) < 0)
+    if (fprintf(fp, "%4d %14.6g %14.6g %12.6g %10.4f %12.6g ", k + 1, md->re, md->im, md->freq_hz,
+                md->damping, md->tau) < 0)
       return MG_ERR_IO;
     for (int d = 0; d < md->ndom; d++) {
       int s = md->dom_state[d];

@@ -141,7 +141,7 @@ int mg_magnet_theory_write_text(const mgMagnetTheory* t, FILE* fp) {
 
 int mg_magnet_theory_format_json(const mgMagnetTheory* t, char* buf, size_t bufsz) {
   if (!t || (!buf && bufsz > 0)) return MG_ERR_INPUT;
-  const char* key[12] = {"I0",      "U0", "L0", "T",  "Ti", "Us_star",
+  const char* key[12] = {"I0",      "U0",      "L0", "T",  "Ti", "Us_star",
                          "Uv_star", "Ua_star", "ks", "kv", "ka", "kv_star"};
   const double val[12] = {t->I0,      t->U0,      t->L0, t->T,  t->Ti, t->Us_star,
                           t->Uv_star, t->Ua_star, t->ks, t->kv, t->ka, t->kv_star};

@@ -70,8 +70,10 @@ int mg_matrix_write_mtx(const char* path, int nrow, int ncol, const double* A, c
     set_err(err, errsz, path, 0, strerror(errno));
     return MG_ERR_IO;
   }
-  int bad = fprintf(fp, "%%%%MatrixMarket matrix coordinate real general\n%% written by maglev\n"
-                        "%d %d %zu\n", nrow, ncol, nnz) < 0;
+  int bad = fprintf(fp,
+                    "%%%%MatrixMarket matrix coordinate real general\n%% written by maglev\n"
+                    "%d %d %zu\n",
+                    nrow, ncol, nnz) < 0;
   for (int j = 0; j < ncol && !bad; j++)
     for (int i = 0; i < nrow && !bad; i++) {
       double v = A[(size_t)j * nrow + i];

@@ -122,8 +122,8 @@ int mg_rootlocus_write_csv(const mgRootLocus* rl, FILE* fp) {
       double absl = hypot(re, im);
       /* damping ratio -re/|lambda| (real roots: +-1; lambda = 0: 0) */
       double zeta = absl > 0 ? -re / absl : 0.0;
-      if (fprintf(fp, "%.17g,%d,%.17g,%.17g,%.17g,%.17g\n", rl->p[k], b, re, im,
-                  fabs(im) / twopi, zeta) < 0)
+      if (fprintf(fp, "%.17g,%d,%.17g,%.17g,%.17g,%.17g\n", rl->p[k], b, re, im, fabs(im) / twopi,
+                  zeta) < 0)
         return MG_ERR_IO;
     }
   return MG_OK;

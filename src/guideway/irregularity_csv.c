@@ -221,7 +221,7 @@ int mg_irr_write_csv(const mgIrregularity* r, const char* path, const char* labe
     snprintf(err, errsz, "%s: cannot write: %s", path, strerror(errno));
     return -1;
   }
-  fprintf(f, "# chainage [m], %s [m]\n", label ? label : "value");
+  fprintf(f, "# chainage [m], %s\n", label ? label : "value [m]");
   for (int j = 0; j < r->n; j++) {
     double x = r->x0 + j * r->dx, o[3] = {r->tab[3 * j], 0, 0};
     if (r->npillar || r->nstator) mgi_irr_discrete_add(r, x, o);

@@ -75,24 +75,27 @@ static char* deps_text(const char* text) {
   return d;
 }
 
-const char* mg_load_expr_missing(const char* text, const mgParamTable* t, char* out, size_t n) {
+/* first name of text not in t: 1 (name in out), 0 none, -1 does not parse */
+static int missing(const char* text, const mgParamTable* t, char* out, size_t n) {
   char* d = deps_text(text);
-  if (!d) return NULL;
+  if (!d) return 0;
   void* f = evaluator_create(d);
   free(d);
-  if (!f) return NULL;
+  if (!f) return -1;
   char** names = NULL;
-  int count = 0;
+  int count = 0, res = 0;
   evaluator_get_variables(f, &names, &count);
-  const char* res = NULL;
-  for (int i = 0; i < count; i++)
+  for (int i = 0; i < count && !res; i++)
     if (mg_param_find(t, names[i]) < 0) {
       snprintf(out, n, "%s", names[i]);
-      res = out;
-      break;
+      res = 1;
     }
   evaluator_destroy(f);
   return res;
+}
+
+const char* mg_load_expr_missing(const char* text, const mgParamTable* t, char* out, size_t n) {
+  return missing(text, t, out, n) == 1 ? out : NULL;
 }
 
 /* evaluate with extension calls replaced by their values */
@@ -173,8 +176,13 @@ static int eval_rec(const char* text, const mgParamTable* t, double* out, char* 
 
 int mg_load_eval(const char* text, const mgParamTable* t, double* out, char* msg, size_t msgsz) {
   char miss[128];
-  if (mg_load_expr_missing(text, t, miss, sizeof(miss))) {
+  int m = missing(text, t, miss, sizeof(miss));
+  if (m == 1) {
     snprintf(msg, msgsz, "undefined parameter '%s' in '%s'", miss, text);
+    return -1;
+  }
+  if (m < 0) { /* parse once only: libmatheval leaks on syntax errors */
+    snprintf(msg, msgsz, "cannot parse expression '%s'", text);
     return -1;
   }
   char inner[512];

@@ -34,7 +34,18 @@
  * which is the seed's N1 Y'' - U'' (eq. 30) in our convention S = S0 - disp +
  * track: Dh is the measured gap, S''_meas the measured gap acceleration
  * (sensor pair of rail accelerometer and magnet accelerometer). The estimation
- * error obeys e'' + L1 e' + L2 e = 0. */
+ * error obeys e'' + L1 e' + L2 e = 0.
+ *
+ * Map to seed 000 eqs (25)-(30): eq. (25) dDI = D Y'' + G DI + J DH^' + O DH^
+ * is the assembled form of our current equation (row p: G = -R0/L0, the
+ * acceleration row D = ka/L0 on the mean accel (seed: -ka/L0 on y''), J =
+ * (i0/h0 + kv/L0)/np and O = kd/L0/np on each point's estimates; seed eq. 26
+ * has (i0/h0 - kv/L0) and -kd/L0 in its polarity); eqs (27)-(28) are the gap
+ * model (double integrator driven by the measured gap acceleration, output
+ * the measured gap) that the observer (29) copies with the gains L1 = L_ob1,
+ * L2 = L_ob2 (scalar per point here); eq. (30) is (29) with Dh = N1 Y - U and
+ * the gap acceleration N1 Y'' - U'', i.e. our kin.gap - S0 and
+ * track_acc - accel. The multibody layer assembles the N1 (point kinematics). */
 #include <math.h>
 #include <stdio.h>
 

@@ -91,7 +91,14 @@ int mg_model_layout(mgModel* m, char* err, size_t errsz) {
     if (mg->type->init) mg->type->init(mg, &m->x0[m->mag_z[u]]);
     for (int j = 0; j < m->mag_nz[u]; j++) {
       const char* sn = mg->type->state_name ? mg->type->state_name(mg, j) : "state";
-      snprintf(m->state_name[m->mag_z[u] + j], MG_CHAN_NAME_MAX, "%s.%s%d", mg->name, sn, j);
+      /* "unit.name" when the name is unique within the unit, else "unit.name<j>" */
+      int dup = 0;
+      for (int k = 0; k < m->mag_nz[u] && mg->type->state_name; k++)
+        if (k != j && strcmp(mg->type->state_name(mg, k), sn) == 0) dup = 1;
+      if (dup)
+        snprintf(m->state_name[m->mag_z[u] + j], MG_CHAN_NAME_MAX, "%s.%s%d", mg->name, sn, j);
+      else
+        snprintf(m->state_name[m->mag_z[u] + j], MG_CHAN_NAME_MAX, "%s.%s", mg->name, sn);
     }
   }
   for (int q = 0; q < npt; q++) {

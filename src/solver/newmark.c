@@ -140,13 +140,16 @@ int mg_newmark_set_state(mgNewmark* nm, const double* Y, const double* V, const 
   // M A = f - C V - K Y
   mgu_band_symv(n, s->kd, s->ldab, s->C, -1.0, nm->V, 1.0, nm->A);
   mgu_band_symv(n, s->kd, s->ldab, s->K, -1.0, nm->Y, 1.0, nm->A);
-  lapack_int info = LAPACKE_dpbtrs(LAPACK_COL_MAJOR, 'U', n, s->kd, 1, nm->mfac, s->ldab, nm->A, n);
+  mgu_band_cholsolve(n, s->kd, s->ldab, nm->mfac, nm->A);
   nm->have_trial = 0;
   nm->steps = 0;
-  return info == 0 ? MG_OK : MG_ERR_LAPACK;
+  for (int i = 0; i < n; i++)
+    if (!isfinite(nm->A[i])) return MG_ERR_NONFINITE;
+  return MG_OK;
 }
 
 int mg_newmark_predict(mgNewmark* nm, const double* f_next, double* Y_next) {
+  // seed 000 eq. (40) advanced by Newmark's scheme (constants above)
   const mgBandSystem* s = &nm->sys;
   const double* a = nm->a;
   int n = s->n;
@@ -159,12 +162,18 @@ int mg_newmark_predict(mgNewmark* nm, const double* f_next, double* Y_next) {
   mgu_band_symv(n, s->kd, s->ldab, s->M, 1.0, t, 1.0, r);
   for (int i = 0; i < n; i++) t[i] = a[1] * nm->Y[i] + a[4] * nm->V[i] + a[5] * nm->A[i];
   mgu_band_symv(n, s->kd, s->ldab, s->C, 1.0, t, 1.0, r);
-  lapack_int info = LAPACKE_dpbtrs(LAPACK_COL_MAJOR, 'U', n, s->kd, 1, nm->keff, s->ldab, r, n);
-  if (info != 0) return MG_ERR_LAPACK;
+  // pre-factored banded solve (same as dpbtrs, cheaper for one column)
+  mgu_band_cholsolve(n, s->kd, s->ldab, nm->keff, r);
+  int bad = 0;
   for (int i = 0; i < n; i++) {
+    bad |= !isfinite(r[i]);
     nm->Yt[i] = r[i];
     nm->At[i] = a[0] * (r[i] - nm->Y[i]) - a[2] * nm->V[i] - a[3] * nm->A[i];
     nm->Vt[i] = nm->V[i] + a[6] * nm->A[i] + a[7] * nm->At[i];
+  }
+  if (bad) {
+    nm->have_trial = 0;  // the committed state is untouched
+    return MG_ERR_NONFINITE;
   }
   if (Y_next) memcpy(Y_next, nm->Yt, (size_t)n * sizeof(double));
   nm->have_trial = 1;

@@ -90,8 +90,8 @@ static void expm1_taylor(int N, const double* Mdt, int nsq, int order, double* s
     for (size_t k = 0; k < NN; k++) P[k] += X[k] / order;
     for (int k = order - 1; k >= 2; k--) {
       set_identity(N, W, 1.0);
-      cblas_dgemm(CblasColMajor, CblasNoTrans, CblasNoTrans, N, N, N, 1.0 / k, X, N, P, N, 1.0,
-                  W, N);
+      cblas_dgemm(CblasColMajor, CblasNoTrans, CblasNoTrans, N, N, N, 1.0 / k, X, N, P, N, 1.0, W,
+                  N);
       memcpy(P, W, sizeof(double) * NN);
     }
   }
@@ -108,11 +108,20 @@ static void expm1_taylor(int N, const double* Mdt, int nsq, int order, double* s
  * E = e^{Mdt}. Uses 7 scratch matrices; returns MG_OK, MG_ERR_SINGULAR or
  * MG_ERR_LAPACK. */
 static int expm_pade13(int N, const double* Mdt, double* scratch, int* ipiv, double* E) {
-  static const double b[14] = {64764752532480000.0, 32382376266240000.0, 7771770303897600.0,
-                               1187353796428800.0,  129060195264000.0,   10559470521600.0,
-                               670442572800.0,      33522128640.0,       1323241920.0,
-                               40840800.0,          960960.0,            16380.0,
-                               182.0,               1.0};
+  static const double b[14] = {64764752532480000.0,
+                               32382376266240000.0,
+                               7771770303897600.0,
+                               1187353796428800.0,
+                               129060195264000.0,
+                               10559470521600.0,
+                               670442572800.0,
+                               33522128640.0,
+                               1323241920.0,
+                               40840800.0,
+                               960960.0,
+                               16380.0,
+                               182.0,
+                               1.0};
   const double theta13 = 5.371920351148152; /* Higham 2005, Table 2.3 */
   size_t NN = (size_t)N * N;
   double* X = scratch;
@@ -220,8 +229,8 @@ int mg_pim_setup(mgPim* p, const double* A, const double* B, double dt, const mg
   return MG_OK;
 }
 
-int mg_pim_step(const mgPim* p, const double* x, const double* u0, const double* u1,
-                double* xnext, double* work) {
+int mg_pim_step(const mgPim* p, const double* x, const double* u0, const double* u1, double* xnext,
+                double* work) {
   if (!p || !x || !xnext || x == xnext || !(p->dt > 0)) return MG_ERR_INPUT;
   int n = p->n, m = p->m;
   if (m > 0 && (!u0 || !u1 || !work)) return MG_ERR_INPUT;

@@ -72,10 +72,10 @@ static void test_jacobian(void) {
   double zero[3] = {0, 0, 0}, zs[3] = {0, 0, 0};
   check_true("zero state with zero scale -> MG_ERR_INPUT",
              mg_jacobian_fd(f3, NULL, 0, 3, zero, zs, 0, A, work) == MG_ERR_INPUT);
-  check_true("n = 0 -> MG_ERR_INPUT", mg_jacobian_fd(f3, NULL, 0, 0, x, NULL, 0, A, work) ==
-                                          MG_ERR_INPUT);
-  check_true("NULL f -> MG_ERR_INPUT", mg_jacobian_fd(NULL, NULL, 0, 3, x, NULL, 0, A, work) ==
-                                           MG_ERR_INPUT);
+  check_true("n = 0 -> MG_ERR_INPUT",
+             mg_jacobian_fd(f3, NULL, 0, 0, x, NULL, 0, A, work) == MG_ERR_INPUT);
+  check_true("NULL f -> MG_ERR_INPUT",
+             mg_jacobian_fd(NULL, NULL, 0, 3, x, NULL, 0, A, work) == MG_ERR_INPUT);
 }
 
 /* ---- eigenvalues and modes ---- */
@@ -83,13 +83,12 @@ static void test_jacobian(void) {
  * blocks [[s, w], [-w, s]] (eigenvalues s +- i w, eigenvectors e_a -+ i e_b)
  * and real diagonal entries. Eigenvectors of A: H e_a -+ i H e_b. */
 #define NE 7
-static const double SIG[3] = {-0.4125, 0.0317, -2.85};  /* pair real parts */
-static const double OMG[3] = {19.37, 4.113, 61.2};      /* pair imaginary parts */
-static const double REAL[1] = {-5.375};                  /* real eigenvalue */
+static const double SIG[3] = {-0.4125, 0.0317, -2.85}; /* pair real parts */
+static const double OMG[3] = {19.37, 4.113, 61.2};     /* pair imaginary parts */
+static const double REAL[1] = {-5.375};                /* real eigenvalue */
 
 static void build_known(double* A, double* H) {
-  double v[NE] = {0.3, -1.2, 0.77, 0.05, 2.1, -0.41, 0.9}, vv = 0, J[NE * NE] = {0},
-         T[NE * NE];
+  double v[NE] = {0.3, -1.2, 0.77, 0.05, 2.1, -0.41, 0.9}, vv = 0, J[NE * NE] = {0}, T[NE * NE];
   for (int i = 0; i < NE; i++) vv += v[i] * v[i];
   for (int j = 0; j < NE; j++)
     for (int i = 0; i < NE; i++) H[j * NE + i] = (i == j) - 2 * v[i] * v[j] / vv;
@@ -123,8 +122,8 @@ static void test_modes(void) {
   double* work = malloc(sizeof(double) * lw);
   mgMode modes[NE];
   int nm = 0;
-  check_true("modes ok", mg_modes_compute(NE, A, MG_MODE_SORT_FREQ, modes, &nm, wr, wi, work) ==
-                             MG_OK);
+  check_true("modes ok",
+             mg_modes_compute(NE, A, MG_MODE_SORT_FREQ, modes, &nm, wr, wi, work) == MG_OK);
   check_true("4 modes: 3 pairs + 1 real", nm == 4);
   /* by frequency: OMG sorted 4.113, 19.37, 61.2 -> blocks 1, 0, 2; real last */
   const int order[3] = {1, 0, 2};
@@ -162,15 +161,15 @@ static void test_modes(void) {
   check_rel("sort real: first is unstable pair", modes[0].re, SIG[1], 1e-10);
   check_rel("sort real: last is the real root", modes[3].re, REAL[0], 1e-12);
   mg_modes_compute(NE, A, MG_MODE_SORT_DAMPING, modes, &nm, NULL, NULL, work);
-  check_true("sort damping: negative damping first", modes[0].damping < 0 &&
-                                                         modes[1].damping <= modes[2].damping);
+  check_true("sort damping: negative damping first",
+             modes[0].damping < 0 && modes[1].damping <= modes[2].damping);
   /* unstable eigenvalues: the pair 0.0317 +- 4.113i */
   int idx[NE];
   int nu = mg_eig_unstable(NE, wr, wi, 1e-9, idx, NE);
   check_true("two unstable eigenvalues", nu == 2 && fabs(wr[idx[0]] - SIG[1]) < 1e-10 &&
                                              fabs(fabs(wi[idx[1]]) - OMG[1]) < 1e-10);
-  check_true("unstable above a tolerance 0.05: none", mg_eig_unstable(NE, wr, wi, 0.05, idx, NE) ==
-                                                          0);
+  check_true("unstable above a tolerance 0.05: none",
+             mg_eig_unstable(NE, wr, wi, 0.05, idx, NE) == 0);
   check_true("unstable count with maxidx 1", mg_eig_unstable(NE, wr, wi, 0, idx, 1) == 2);
   const char* names[NE] = {"z", "zdot", "phi", "phidot", "I1", "I2", "h"};
   FILE* fp = tmpfile();
@@ -180,12 +179,11 @@ static void test_modes(void) {
   mg_modes_write(stdout, modes, nm, names);
   /* errors */
   A[3] = NAN;
-  check_true("NaN in A -> MG_ERR_NONFINITE",
-             mg_modes_compute(NE, A, MG_MODE_SORT_FREQ, modes, &nm, NULL, NULL, work) ==
-                 MG_ERR_NONFINITE);
+  check_true(
+      "NaN in A -> MG_ERR_NONFINITE",
+      mg_modes_compute(NE, A, MG_MODE_SORT_FREQ, modes, &nm, NULL, NULL, work) == MG_ERR_NONFINITE);
   check_true("bad sort -> MG_ERR_INPUT",
-             mg_modes_compute(NE, A, (mgtModeSort)9, modes, &nm, NULL, NULL, work) ==
-                 MG_ERR_INPUT);
+             mg_modes_compute(NE, A, (mgtModeSort)9, modes, &nm, NULL, NULL, work) == MG_ERR_INPUT);
   check_true("eig n = 0 -> MG_ERR_INPUT", mg_eig(0, A, wr, wi, NULL, work) == MG_ERR_INPUT);
   free(work);
 }
@@ -241,9 +239,9 @@ static void test_matrix_io(void) {
   check_true("txt: 4 rows of 3 exact values (NaN, -Inf spelled for MATLAB)", ok && rows == 4);
   check_true("mtx refuses NaN -> MG_ERR_NONFINITE",
              mg_matrix_write_mtx(mtx, nr, nc, A, err, sizeof err) == MG_ERR_NONFINITE);
-  check_true("write to a missing directory -> MG_ERR_IO",
-             mg_matrix_write_txt("/nonexistent/dir/A.txt", nr, nc, A, err, sizeof err) ==
-                 MG_ERR_IO);
+  check_true(
+      "write to a missing directory -> MG_ERR_IO",
+      mg_matrix_write_txt("/nonexistent/dir/A.txt", nr, nc, A, err, sizeof err) == MG_ERR_IO);
   check_true("read missing file -> MG_ERR_IO",
              mg_matrix_read_mtx("/nonexistent/A.mtx", nr, nc, B, err, sizeof err) == MG_ERR_IO);
   check_true("read a non-MatrixMarket file -> MG_ERR_INPUT",

@@ -70,8 +70,8 @@ static void test_table(void) {
   check_rel("Fig. 29.48: kv", tf.kv, 8.74123, tol);
   check_rel("Fig. 29.48: kv* x (0.5 H / L0)", tf.kv_star * 0.5 / tf.L0, 2.39546, tol);
   check_rel("Fig. 29.48: Uv* x (0.5 H / L0)", tf.Uv_star * 0.5 / tf.L0, 56.1785, tol);
-  printf("INFO Fig. 29.48 with L0 = 2 kappa/S0 = %g H: kv* = %.6g, Uv* = %.6g\n", tf.L0,
-         tf.kv_star, tf.Uv_star);
+  printf("INFO Fig. 29.48 with L0 = 2 kappa/S0 = %g H: kv* = %.6g, Uv* = %.6g\n", tf.L0, tf.kv_star,
+         tf.Uv_star);
 }
 
 static void test_roots(void) {
@@ -157,10 +157,8 @@ static void test_stability(void) {
   check_true("Uv = 220: least-damped root grows", max_re_at(220.0) > 0);
   /* the note's two digits, then the closed form's own digits as a regression
    * (independently confirmed by the companion-matrix eigenvalues above) */
-  check_abs("Uv = 235: max Re vs planning note -0.075 (2 digits)", max_re_at(235.0), -0.075,
-            5e-4);
-  check_abs("Uv = 220: max Re vs planning note +0.063 (2 digits)", max_re_at(220.0), 0.063,
-            5e-4);
+  check_abs("Uv = 235: max Re vs planning note -0.075 (2 digits)", max_re_at(235.0), -0.075, 5e-4);
+  check_abs("Uv = 220: max Re vs planning note +0.063 (2 digits)", max_re_at(220.0), 0.063, 5e-4);
   check_rel("Uv = 235: max Re (regression)", max_re_at(235.0), -0.0749256065, 1e-8);
   check_rel("Uv = 220: max Re (regression)", max_re_at(220.0), 0.0628631899, 1e-8);
 }
@@ -173,9 +171,9 @@ static void test_output(void) {
   int len = mg_magnet_theory_format_json(&t, buf, sizeof buf);
   check_true("json fits", len > 0 && (size_t)len < sizeof buf);
   printf("INFO %s\n", buf);
-  const char* keys[12] = {"\"I0\":",      "\"U0\":",      "\"L0\":", "\"T\":",  "\"Ti\":",
-                          "\"Us_star\":", "\"Uv_star\":", "\"Ua_star\":", "\"ks\":", "\"kv\":",
-                          "\"ka\":",      "\"kv_star\":"};
+  const char* keys[12] = {
+      "\"I0\":",      "\"U0\":",      "\"L0\":", "\"T\":",  "\"Ti\":", "\"Us_star\":",
+      "\"Uv_star\":", "\"Ua_star\":", "\"ks\":", "\"kv\":", "\"ka\":", "\"kv_star\":"};
   int all = 1;
   for (int k = 0; k < 12; k++) all &= strstr(buf, keys[k]) != NULL;
   check_true("json has the 12 keys", all);
@@ -188,8 +186,8 @@ static void test_output(void) {
   char small[16];
   int need = mg_magnet_theory_format_json(&t, small, sizeof small);
   check_true("json truncation returns needed length", need == len && small[15] == '\0');
-  check_true("json length query with NULL buffer", mg_magnet_theory_format_json(&t, NULL, 0) ==
-                                                       len);
+  check_true("json length query with NULL buffer",
+             mg_magnet_theory_format_json(&t, NULL, 0) == len);
   FILE* fp = tmpfile();
   check_true("write json", fp && mg_magnet_theory_write_json(&t, fp) == MG_OK);
   check_true("write text", fp && mg_magnet_theory_write_text(&t, fp) == MG_OK);
@@ -224,8 +222,7 @@ static void test_errors(void) {
   in = base(NAN);
   check_true("Uv = NaN -> MG_ERR_INPUT", mg_magnet_theory_compute(&in, &t) == MG_ERR_INPUT);
   check_true("NULL -> MG_ERR_INPUT", mg_magnet_theory_compute(NULL, &t) == MG_ERR_INPUT);
-  check_true("write text NULL fp -> MG_ERR_IO", mg_magnet_theory_write_text(&t, NULL) ==
-                                                    MG_ERR_IO);
+  check_true("write text NULL fp -> MG_ERR_IO", mg_magnet_theory_write_text(&t, NULL) == MG_ERR_IO);
 }
 
 int main(void) {

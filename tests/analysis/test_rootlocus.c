@@ -81,7 +81,8 @@ static void test_linearised_vs_cubic(void) {
     for (int i = 0; i < 3; i++) {
       double best = INFINITY;
       scale = fmax(scale, hypot(t.root_re[i], t.root_im[i]));
-      for (int j = 0; j < 3; j++) best = fmin(best, hypot(t.root_re[i] - wr[j], t.root_im[i] - wi[j]));
+      for (int j = 0; j < 3; j++)
+        best = fmin(best, hypot(t.root_re[i] - wr[j], t.root_im[i] - wi[j]));
       worst = fmax(worst, best);
     }
     char what[96];
@@ -98,8 +99,8 @@ static void test_sweep(void) {
   mgRootLocus* rl = NULL;
   const int npts = 31;
   check_true("create", mg_rootlocus_create(3, npts, &rl) == MG_OK);
-  check_true("sweep Uv 150..300", mg_rootlocus_sweep(rl, build_magnet, NULL, 150.0, 300.0) ==
-                                      MG_OK);
+  check_true("sweep Uv 150..300",
+             mg_rootlocus_sweep(rl, build_magnet, NULL, 150.0, 300.0) == MG_OK);
   /* continuity: each branch keeps the sign of its imaginary part and moves
    * less than a tenth of the distance to the other roots */
   int cont = 1;
@@ -112,11 +113,10 @@ static void test_sweep(void) {
   check_true("branches continuous (conjugates stay apart, jumps < 1 1/s)", cont);
   int found = 0, dir = 0;
   double uvc = 0;
-  check_true("crossing", mg_rootlocus_crossing(rl, build_magnet, NULL, 1e-9, &found, &uvc, &dir) ==
-                             MG_OK);
+  check_true("crossing",
+             mg_rootlocus_crossing(rl, build_magnet, NULL, 1e-9, &found, &uvc, &dir) == MG_OK);
   check_true("crossing found, stable -> unstable with decreasing Uv", found && dir == -1);
-  check_rel("crossing of max Re at Uv* (numerical linearisation vs theory)", uvc, t.Uv_star,
-            1e-6);
+  check_rel("crossing of max Re at Uv* (numerical linearisation vs theory)", uvc, t.Uv_star, 1e-6);
   printf("INFO root-locus crossing Uv = %.9g, theory Uv* = %.9g\n", uvc, t.Uv_star);
   double mr;
   mg_rootlocus_max_re(rl, build_magnet, NULL, 235.0, &mr);
@@ -149,10 +149,10 @@ static void test_sweep(void) {
   /* errors */
   check_true("crossing tol 0 -> MG_ERR_INPUT",
              mg_rootlocus_crossing(rl, build_magnet, NULL, 0, &found, &uvc, &dir) == MG_ERR_INPUT);
-  check_true("sweep a == b -> MG_ERR_INPUT", mg_rootlocus_sweep(rl, build_magnet, NULL, 1, 1) ==
-                                                 MG_ERR_INPUT);
-  check_true("builder failure -> MG_ERR_CALLBACK", mg_rootlocus_sweep(rl, build_fail, NULL, 0, 1) ==
-                                                       MG_ERR_CALLBACK);
+  check_true("sweep a == b -> MG_ERR_INPUT",
+             mg_rootlocus_sweep(rl, build_magnet, NULL, 1, 1) == MG_ERR_INPUT);
+  check_true("builder failure -> MG_ERR_CALLBACK",
+             mg_rootlocus_sweep(rl, build_fail, NULL, 0, 1) == MG_ERR_CALLBACK);
   check_true("nfilled tells how far", rl->nfilled == 16);
   mg_rootlocus_free(rl);
   check_true("create npts 1 -> MG_ERR_INPUT", mg_rootlocus_create(3, 1, &rl) == MG_ERR_INPUT);

@@ -9,6 +9,13 @@
 
 #define DIR MG_SOURCE_DIR "/tests/data/bad/"
 
+/* libmatheval leaks its partial parse tree when evaluator_create() fails on
+ * a malformed expression (seen under AddressSanitizer: node_create <- yylex
+ * <- yyparse); the malformed-expression cases provoke it on purpose. This hook
+ * is read by LeakSanitizer and unused otherwise. */
+const char* __lsan_default_suppressions(void);
+const char* __lsan_default_suppressions(void) { return "leak:libmatheval.so\n"; }
+
 typedef struct {
   const char* file;
   const char* expected;

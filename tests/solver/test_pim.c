@@ -12,6 +12,28 @@
 #include "maglev/pim.h"
 #include "maglev/status.h"
 
+/* allocation counter: interpose malloc & co. (glibc, not under ASan, which
+ * owns the allocator) so that the step can be checked to allocate nothing */
+#if defined(__GLIBC__) && !defined(__SANITIZE_ADDRESS__)
+#define MG_COUNT_ALLOC 1
+extern void* __libc_malloc(size_t n);
+extern void* __libc_calloc(size_t n, size_t s);
+extern void* __libc_realloc(void* p, size_t n);
+static volatile long nalloc = 0;
+void* malloc(size_t n) {
+  nalloc++;
+  return __libc_malloc(n);
+}
+void* calloc(size_t n, size_t s) {
+  nalloc++;
+  return __libc_calloc(n, s);
+}
+void* realloc(void* p, size_t n) {
+  nalloc++;
+  return __libc_realloc(p, n);
+}
+#endif
+
 /* largest |a - b| over k entries, divided by the largest |b| */
 static double relmax(size_t k, const double* a, const double* b) {
   double e = 0, s = 0;
@@ -35,9 +57,9 @@ static double urand(void) {
 static const double W0 = 8.6079638, ZETA = 0.0523;
 
 static void oscillator(double* A, double* B) {
-  A[0] = 0;            /* (0,0) */
-  A[1] = -W0 * W0;     /* (1,0) */
-  A[2] = 1;            /* (0,1) */
+  A[0] = 0;              /* (0,0) */
+  A[1] = -W0 * W0;       /* (1,0) */
+  A[2] = 1;              /* (0,1) */
   A[3] = -2 * ZETA * W0; /* (1,1) */
   B[0] = 0;
   B[1] = 1;
@@ -262,6 +284,36 @@ static void test_random_vs_cvode(void) {
   mg_pim_free(pp);
 }
 
+/* 10 000 steps of a 50-state system allocate nothing */
+static void test_no_alloc(void) {
+#ifdef MG_COUNT_ALLOC
+  const int n = 50, m = 3;
+  double* A = malloc(sizeof(double) * n * n);
+  double* B = malloc(sizeof(double) * n * m);
+  for (int k = 0; k < n * n; k++) A[k] = 0.1 * urand();
+  for (int i = 0; i < n; i++) A[i * n + i] -= 2.0;
+  for (int k = 0; k < n * m; k++) B[k] = urand();
+  mgPim* p = NULL;
+  long c0 = nalloc;
+  mg_pim_create(n, m, &p);
+  check_true("allocation counter sees mg_pim_create", nalloc - c0 >= 5);
+  mg_pim_setup(p, A, B, 0.01, NULL);
+  double x[50] = {1.0}, xn[50], u0[3] = {0.1, 0.2, 0.3}, u1[3] = {0.2, 0.1, 0.0}, work[3];
+  mg_pim_step(p, x, u0, u1, xn, work); /* warm-up: BLAS initialisation */
+  long before = nalloc;
+  for (int s = 0; s < 10000; s++) {
+    mg_pim_step(p, (s & 1) ? xn : x, u0, u1, (s & 1) ? x : xn, work);
+  }
+  long count = nalloc - before;
+  check_abs("allocations in 10000 steps", (double)count, 0, 0);
+  mg_pim_free(p);
+  free(A);
+  free(B);
+#else
+  check_true("allocation count skipped (sanitizer or non-glibc)", 1);
+#endif
+}
+
 static void test_errors(void) {
   mgPim* p = NULL;
   double A[4], B[2], x[2] = {1, 2}, u = 0, work[1];
@@ -272,20 +324,20 @@ static void test_errors(void) {
   check_true("create m<0 -> MG_ERR_INPUT", mg_pim_create(2, -1, &p) == MG_ERR_INPUT);
   check_true("create NULL out -> MG_ERR_INPUT", mg_pim_create(2, 1, NULL) == MG_ERR_INPUT);
   mg_pim_create(2, 1, &p);
-  check_true("step before setup -> MG_ERR_INPUT", mg_pim_step(p, x, &u, &u, x + 0, work) ==
-                                                        MG_ERR_INPUT);
+  check_true("step before setup -> MG_ERR_INPUT",
+             mg_pim_step(p, x, &u, &u, x + 0, work) == MG_ERR_INPUT);
   check_true("setup dt=0 -> MG_ERR_INPUT", mg_pim_setup(p, A, B, 0.0, NULL) == MG_ERR_INPUT);
   check_true("setup dt=NaN -> MG_ERR_INPUT", mg_pim_setup(p, A, B, NAN, NULL) == MG_ERR_INPUT);
-  check_true("setup B=NULL with m=1 -> MG_ERR_INPUT", mg_pim_setup(p, A, NULL, 0.1, NULL) ==
-                                                          MG_ERR_INPUT);
+  check_true("setup B=NULL with m=1 -> MG_ERR_INPUT",
+             mg_pim_setup(p, A, NULL, 0.1, NULL) == MG_ERR_INPUT);
   opt.taylor_order = 0;
   check_true("setup order 0 -> MG_ERR_INPUT", mg_pim_setup(p, A, B, 0.1, &opt) == MG_ERR_INPUT);
   opt.taylor_order = 4;
   opt.core = (mgtPimCore)7;
   check_true("setup bad core -> MG_ERR_INPUT", mg_pim_setup(p, A, B, 0.1, &opt) == MG_ERR_INPUT);
   A[1] = NAN;
-  check_true("setup NaN in A -> MG_ERR_NONFINITE", mg_pim_setup(p, A, B, 0.1, NULL) ==
-                                                       MG_ERR_NONFINITE);
+  check_true("setup NaN in A -> MG_ERR_NONFINITE",
+             mg_pim_setup(p, A, B, 0.1, NULL) == MG_ERR_NONFINITE);
   oscillator(A, B);
   mg_pim_setup(p, A, B, 0.1, NULL);
   double xn[2];
@@ -300,9 +352,9 @@ static void test_errors(void) {
   check_true("step m=0", mg_pim_step(p, x, NULL, NULL, xn, NULL) == MG_OK);
   double E[4];
   oscillator_expm(0.1, E);
-  check_abs("m=0: step = e^{A dt} x", relmax(2, xn, (double[]){E[0] * x[0] + E[2] * x[1],
-                                                               E[1] * x[0] + E[3] * x[1]}),
-            0, 1e-12);
+  check_abs("m=0: step = e^{A dt} x",
+            relmax(2, xn, (double[]){E[0] * x[0] + E[2] * x[1], E[1] * x[0] + E[3] * x[1]}), 0,
+            1e-12);
   mg_pim_free(p);
   mg_pim_free(NULL);
 }
@@ -311,6 +363,7 @@ int main(void) {
   test_closed_forms();
   test_ramp();
   test_random_vs_cvode();
+  test_no_alloc();
   test_errors();
   return mg_check_done();
 }

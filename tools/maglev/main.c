@@ -13,6 +13,7 @@ typedef struct {
 static const Command commands[] = {
     {"check", "validate a model; print DOF, states, mass and static loads", cmd_check},
     {"run", "simulate a model; write timeseries.csv and summary.json", cmd_run},
+    {"linear", "equilibrium, linearisation, eigenvalues, root locus", cmd_linear},
 };
 #define NCMD ((int)(sizeof(commands) / sizeof(commands[0])))
 
