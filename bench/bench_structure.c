@@ -28,8 +28,8 @@ int main(void) {
   sp.span[0].length = 85, sp.span[1].length = 110, sp.span[2].length = 85;
   sp.element_length = 2.0;
   sp.nsec = 1;
-  sp.sec[0] = (mgStructSection){.A = 9.2, .Iy = 12.4, .Iz = 60.1, .J = 25.3, .E = 3.45e10,
-                                .G = 1.44e10, .rho = 2600};
+  sp.sec[0] = (mgStructSection){
+      .A = 9.2, .Iy = 12.4, .Iz = 60.1, .J = 25.3, .E = 3.45e10, .G = 1.44e10, .rho = 2600};
   sp.depth = (mgStructDepthLaw){1, 6.5, 3.5, 2.2};
   mg_struct_spec_span_supports(&sp);
   sp.nline = 2;
@@ -74,7 +74,8 @@ int main(void) {
     double x0 = 60.0 + 0.1 * k * 1e-3 * 100.0;  // 100 m/s
     double a = now();
     memset(f, 0, (size_t)n * sizeof(double));
-    for (int j = 0; j < nmag; j++) mg_struct_load(st, j % 2, x0 + 1.3 * (j / 2), 0.0, 2.5e4, 300.0, f);
+    for (int j = 0; j < nmag; j++)
+      mg_struct_load(st, j % 2, x0 + 1.3 * (j / 2), 0.0, 2.5e4, 300.0, f);
     double b = now();
     mg_newmark_predict(nm, f, NULL);
     mg_newmark_commit(nm);
@@ -88,16 +89,19 @@ int main(void) {
     tload += b - a, tstep += c - b, tsamp += d - c;
     if (k < 2000) {
       double e = now();
-      for (int j = 0; j < nmag; j++) mg_struct_load(st, j % 2, x0 + 1.3 * (j / 2), 1.2, 2.5e4, 300.0, f);
+      for (int j = 0; j < nmag; j++)
+        mg_struct_load(st, j % 2, x0 + 1.3 * (j / 2), 1.2, 2.5e4, 300.0, f);
       tload_d += now() - e;
     }
   }
   printf("newmark create (2 banded Cholesky factorizations): %.3f ms\n", 1e3 * tcreate);
   printf("one banded Cholesky dpbtrf of K (not done per step): %.1f us\n", 1e6 * tfac);
-  printf("per step: predict + commit (3 band matvecs + dpbtrs): %.1f us\n", 1e6 * tstep / nsteps);
-  printf("per step: load assembly, 40 point loads (incl. zeroing f): %.2f us\n", 1e6 * tload / nsteps);
+  printf("per step: predict + commit (2 band matvecs + pre-factored band solve): %.1f us\n", 1e6 * tstep / nsteps);
+  printf("per step: load assembly, 40 point loads (incl. zeroing f): %.2f us\n",
+         1e6 * tload / nsteps);
   printf("per step: load assembly, 40 distributed loads (1.2 m): %.2f us\n", 1e6 * tload_d / 2000);
-  printf("per step: sampling 40 line points (z, y with derivatives): %.2f us\n", 1e6 * tsamp / nsteps);
+  printf("per step: sampling 40 line points (z, y with derivatives): %.2f us\n",
+         1e6 * tsamp / nsteps);
   printf("(checksum %g)\n", sink);
   free(f);
   mg_newmark_free(nm);

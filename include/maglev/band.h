@@ -22,7 +22,8 @@ typedef struct mgBandSystem {
   const double* K;  // (ldab x n) stiffness, N/m
 } mgBandSystem;
 
-/* Symmetric band matrix-vector product y = alpha*A*x + beta*y. */
+/* Symmetric band matrix-vector product y = alpha*A*x + beta*y (x, y must not
+ * overlap). */
 void mgu_band_symv(int n, int kd, int ldab, const double* ab, double alpha, const double* x,
                    double beta, double* y);
 

@@ -48,6 +48,11 @@ typedef enum mgtChanKind {
   MG_CH_CONTACT_N,        /* contact normal force (index: contact point) */
   MG_CH_CONN_F,           /* connection force component on body2 (index: conn*3 + axis) */
   MG_CH_CONN_D,           /* connection deflection component (index: conn*3 + axis) */
+  MG_CH_MAG_IRR,      /* irregularity at a magnet point along its axis */
+  MG_CH_MAG_DIRR,     /* its slope */
+  MG_CH_MAG_BEAM,     /* structure displacement at a magnet point along its axis */
+  MG_CH_ST_OUT,       /* structure output point (index: out*6 + component) */
+  MG_CH_VEH_S,        /* chainage of vehicle `index` */
 } mgtChanKind;
 
 typedef struct mgChannel {
@@ -88,6 +93,16 @@ typedef struct mgModel {
   int ncpt;               /* contact points */
   int* cpt_contact;       /* (ncpt) */
   mgPointMap* cpt_map;    /* (ncpt) */
+  /* guideway: flexible structure and irregularities (guideway_runtime.c) */
+  struct mgStructure* st; /* NULL: rigid guideway */
+  int nsd;                /* structure unknowns */
+  int st_x;               /* offset of the structure displacements in x (monolithic), -1 */
+  double* st_mchol;       /* (ldab x nsd) banded Cholesky factor of the structure mass */
+  int* line_st;           /* (nline) structure line of each model line, -1 none */
+  struct mgIrrRails* irr; /* (nline) irregularity levels of each line */
+  int* pt_vehicle;        /* (nmagpt) vehicle of each magnet point */
+  int *pt_lev, *pt_gui;   /* (nmagpt) irregularity level (mg_irr) seen by each point */
+  double* pt_x;           /* (nmagpt) m, nominal x of each point in its vehicle frame */
   /* outputs */
   int nchan;
   mgChannel* chan;        /* (nchan) all channels */
@@ -128,6 +143,24 @@ typedef struct mgData {
   double* conn_d;         /* (nconn x 3) m deflection */
   double s, v, a;         /* m, m/s, m/s^2 vehicle 0 chainage, speed, acceleration */
   double kinetic;         /* J */
+  /* guideway state seen by mg_eval: structure displacement, velocity and
+   * acceleration (partitioned coupling: set by the driver; monolithic: from x) */
+  const double* gY;   /* (nsd) */
+  const double* gV;   /* (nsd) */
+  const double* gA;   /* (nsd) */
+  const double* u_in; /* (nmagpt x 6) if set: guideway inputs per point (w_y, w_z, w_y',
+                         w_z', w_y'', w_z'' in vehicle axes) used instead of sampling */
+  double* st_acc;     /* (nsd) structure acceleration (monolithic) */
+  double* st_f;       /* (nsd) structure load from the magnets at the last evaluation */
+  double* st_tmp;     /* (nsd) */
+  double* pt_s;       /* (nmagpt) m, chainage of each magnet point */
+  double* pt_w;       /* (nmagpt x 6) guideway inputs at each point (as u_in) */
+  double* pt_irr;     /* (nmagpt) m, irregularity along the magnet axis */
+  double* pt_dirr;    /* (nmagpt) its slope along the track */
+  double* pt_beam;    /* (nmagpt) m, structure displacement along the magnet axis */
+  double* veh_s;      /* (nvehicle) m, chainage of each vehicle frame */
+  double* veh_v;      /* (nvehicle) m/s */
+  double* veh_a;      /* (nvehicle) m/s^2 */
   int bad_index;          /* state or point index of the last non-finite value / gap failure */
   /* statistics */
   long nwarn_gap;         /* gap closed inside a trial step (recovered) */

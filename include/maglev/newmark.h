@@ -47,6 +47,12 @@ void mg_newmark_free(mgNewmark* nm);
  * Returns MG_OK or MG_ERR_NONFINITE. */
 int mg_newmark_set_state(mgNewmark* nm, const double* Y, const double* V, const double* f);
 
+/* Zero the committed Y, V, A of unknowns [first, first + count) — the reset
+ * of a recycled span (seed 003) whose DOFs are decoupled from the others
+ * and unloaded (modal spans). Discards a pending trial. Returns MG_OK or
+ * MG_ERR_INPUT (range outside 0..n). */
+int mg_newmark_zero_range(mgNewmark* nm, int first, int count);
+
 /* Trial step with the force at the end of the step f_next (n): computes the
  * trial Y, V, A without committing; copies the trial Y into Y_next if not
  * NULL. May be called repeatedly. Returns MG_OK, or MG_ERR_NONFINITE (NaN/Inf in

@@ -57,6 +57,7 @@ typedef struct mgSpecConnection {
 } mgSpecConnection;
 
 typedef enum mgtAccelModel { MG_ACCEL_IDEAL = 0, MG_ACCEL_SENSOR = 1 } mgtAccelModel;
+typedef enum mgtRail { MG_RAIL_AUTO = 0, MG_RAIL_LEFT = 1, MG_RAIL_RIGHT = 2 } mgtRail;
 
 struct mgMagnetType;
 
@@ -79,6 +80,7 @@ typedef struct mgSpecMagnet {
   double lateral_shift;   /* m, staggered lateral offset of the magnet */
   double cant;            /* rad, cant angle about the vehicle x axis (already applied to axis/lateral) */
   int line;               /* guideway line index */
+  int rail;    /* mgtRail: which rail's irregularity the magnet sees */
   int accel;              /* mgtAccelModel for acceleration feedback */
   double sensor_mass;     /* kg, accelerometer proof mass */
   double sensor_freq;     /* Hz, accelerometer natural frequency */
@@ -123,9 +125,13 @@ typedef struct mgSpecVehicle {
 
 typedef enum mgtTrackType { MG_TRACK_RIGID = 0 } mgtTrackType;
 
+struct mgIrrRailSpec;
+struct mgStructSpec;
+
 typedef struct mgSpecLine {
   char name[MG_NAME_MAX];
   double y, z;            /* m, lateral and vertical offset of the line */
+  struct mgIrrRailSpec* irr; /* irregularities of the line's four levels, NULL: smooth */
   mgSrcLoc loc;
 } mgSpecLine;
 
@@ -133,10 +139,18 @@ typedef struct mgSpecTrack {
   int type;               /* mgtTrackType */
   int nline;
   mgSpecLine* line;       /* (nline), at least one */
+  struct mgStructSpec* structure;     /* flexible guideway (structure.h), NULL: rigid */
+  double structure_origin;            /* m, track chainage of the structure's s = 0 */
+  double newmark_gamma, newmark_beta; /* Newmark parameters (partitioned coupling) */
+  int newmark_allow_unstable;
   mgSrcLoc loc;
+  mgSrcLoc structure_loc;
 } mgSpecTrack;
 
 typedef enum mgtMethod { MG_METHOD_BDF = 0, MG_METHOD_ADAMS = 1 } mgtMethod;
+typedef enum mgtCoupling { MG_COUPLING_MONOLITHIC = 0, MG_COUPLING_PARTITIONED = 1 } mgtCoupling;
+typedef enum mgtVehicleIntegrator { MG_VEHINT_CVODE = 0, MG_VEHINT_PIM = 1 } mgtVehicleIntegrator;
+typedef enum mgtRelax { MG_RELAX_NONE = 0, MG_RELAX_FIXED = 1, MG_RELAX_AITKEN = 2 } mgtRelax;
 typedef enum mgtLinSol { MG_LINSOL_DENSE = 0, MG_LINSOL_BAND = 1 } mgtLinSol;
 
 typedef struct mgSpecSolver {
@@ -146,6 +160,15 @@ typedef struct mgSpecSolver {
   double max_step;        /* s, 0 = unlimited */
   double init_step;       /* s, 0 = solver's choice */
   long max_steps;         /* internal steps per output interval */
+  /* vehicle-guideway coupling (flexible structures) */
+  int coupling;           /* mgtCoupling */
+  int vehicle_integrator; /* mgtVehicleIntegrator (partitioned) */
+  double dt;              /* s, time step of the partitioned solution */
+  double coupling_tol;    /* m, guideway displacement change that ends the iteration */
+  int coupling_maxit;     /* iterations per step */
+  int relaxation;         /* mgtRelax */
+  double omega;           /* fixed relaxation factor / Aitken start */
+  int coupling_warn;      /* 1: continue with a counted warning when not converged */
   mgSrcLoc loc;
 } mgSpecSolver;
 

@@ -78,15 +78,15 @@ typedef struct mgStructSpan {
 /* A cross-section station of an FE girder (properties vary linearly in x
  * between stations; constant beyond the first and last). */
 typedef struct mgStructSection {
-  double x;             // m, chainage of the station
-  double A;             // m^2, area
-  double Iy;            // m^4, second moment for VERTICAL bending (about y)
-  double Iz;            // m^4, second moment for LATERAL bending (about z)
-  double J;             // m^4, torsion constant
-  double Ip;            // m^4, polar inertia for rotary mass (0: Iy + Iz)
-  double E, G;          // Pa
-  double rho;           // kg/m^3
-  double mass_extra;    // kg/m, non-structural mass per length (>= 0)
+  double x;           // m, chainage of the station
+  double A;           // m^2, area
+  double Iy;          // m^4, second moment for VERTICAL bending (about y)
+  double Iz;          // m^4, second moment for LATERAL bending (about z)
+  double J;           // m^4, torsion constant
+  double Ip;          // m^4, polar inertia for rotary mass (0: Iy + Iz)
+  double E, G;        // Pa
+  double rho;         // kg/m^3
+  double mass_extra;  // kg/m, non-structural mass per length (>= 0)
 } mgStructSection;
 
 /* Optional depth law for box girders (applied on top of the stations):
@@ -102,9 +102,9 @@ typedef struct mgStructDepthLaw {
 
 /* A support at a chainage: restrained DOFs eliminated, plus springs. */
 typedef struct mgStructSupport {
-  double x;        // m
-  unsigned fix;    // MG_DOF_* bits: restrained (eliminated) DOFs
-  double k[6];     // N/m, N m/rad: springs on (ux, uy, uz, rx, ry, rz), 0 = none
+  double x;      // m
+  unsigned fix;  // MG_DOF_* bits: restrained (eliminated) DOFs
+  double k[6];   // N/m, N m/rad: springs on (ux, uy, uz, rx, ry, rz), 0 = none
 } mgStructSupport;
 
 /* A guideway line (rail axis) offset from the girder axis by a rigid link. */
@@ -117,17 +117,17 @@ typedef struct mgStructLine {
 /* A named output point on a line. */
 typedef struct mgStructOutput {
   char name[MG_STRUCT_NAMELEN];
-  int line;   // index into lines
-  double s;   // m, chainage from the structure origin
+  int line;  // index into lines
+  double s;  // m, chainage from the structure origin
 } mgStructOutput;
 
 /* Damping of an FE girder: Rayleigh C = alpha M + beta K. */
 typedef struct mgStructDamping {
-  int explicit_ab;    // 1: use alpha, beta as given
-  double alpha;       // 1/s
-  double beta;        // s
-  double zeta[2];     // damping ratios at the two target frequencies
-  double freq[2];     // Hz, target frequencies (0: first two vertical modes)
+  int explicit_ab;  // 1: use alpha, beta as given
+  double alpha;     // 1/s
+  double beta;      // s
+  double zeta[2];   // damping ratios at the two target frequencies
+  double freq[2];   // Hz, target frequencies (0: first two vertical modes)
 } mgStructDamping;
 
 /* Editable structure description. */
@@ -137,15 +137,15 @@ typedef struct mgStructSpec {
   int nspan;
   mgStructSpan span[MG_STRUCT_MAXSPAN];  // consecutive spans (FE: lengths only)
   // FE girder
-  double element_length;                 // m, target element length (> 0)
+  double element_length;  // m, target element length (> 0)
   int nsec;
   mgStructSection sec[MG_STRUCT_MAXSEC];
   mgStructDepthLaw depth;
   int nsup;
   mgStructSupport sup[MG_STRUCT_MAXSUP];
   mgStructDamping damping;
-  int nmodes_reduce;                     // 0: full FE model, N: lowest N modes
-  double pivot_tol;                      // relative pivot for mechanism detection (1e-9)
+  int nmodes_reduce;  // 0: full FE model, N: lowest N modes
+  double pivot_tol;   // relative pivot for mechanism detection (1e-9)
   // both kinds
   int nline;
   mgStructLine line[MG_STRUCT_MAXLINE];
@@ -236,6 +236,28 @@ int mg_struct_static_solve(const mgStructure* st, double* f, double* work);
 
 /* Work size (doubles) for mg_struct_static_solve. */
 size_t mg_struct_static_work(const mgStructure* st);
+
+/* Span k of a modal_spans structure: its first DOF, number of DOFs (modes),
+ * start chainage and length (any pointer may be NULL). Returns MG_OK, or
+ * MG_ERR_INPUT for another type or k out of range. */
+int mg_struct_span_info(const mgStructure* st, int k, int* dof0, int* ndof, double* x0,
+                        double* length);
+
+/* Infinite guideway (seed 003): the structure is used as a ring of recycled
+ * spans. A physical chainage s maps to s mod length; loads and samples that
+ * straddle the seam between the last and the first span are split across
+ * it. Same contracts as mg_struct_load / mg_struct_sample; no allocation. */
+int mg_struct_ring_load(const mgStructure* st, int line, double s, double len, double Fz, double Fy,
+                        double* f);
+int mg_struct_ring_sample(const mgStructure* st, int line, double s, double len, const double* Y,
+                          double z[3], double y[3]);
+
+/* Reset span k of a modal_spans ring (the span the vehicle has left, about
+ * to be placed ahead): zero its DOFs in Y and V (either may be NULL). With
+ * the Newmark integrator use mg_struct_span_info + mg_newmark_zero_range
+ * instead (exact: also zeroes A). Returns
+ * MG_OK or MG_ERR_INPUT (FE girders: spans are coupled, not recyclable). */
+int mg_struct_ring_reset_span(const mgStructure* st, int k, double* Y, double* V);
 
 #ifdef __cplusplus
 }

@@ -163,7 +163,7 @@ mgIrregularity* mg_irr_from_samples(const double* x, const double* z, int n, dou
   }
   for (int i = 1; i < n; i++)
     if (!(x[i] > x[i - 1])) {
-      snprintf(err, errsz, "row %d: chainage %.17g does not increase (previous %.17g)", i + 1,
+      snprintf(err, errsz, "row %d: chainage %.10g does not increase (previous %.10g)", i + 1,
                x[i], x[i - 1]);
       return NULL;
     }
@@ -198,7 +198,7 @@ mgIrregularity* mg_irr_load_csv(const char* path, char* err, size_t errsz) {
   if (mgi_read_columns(path, &x, &z, &ln, &n, err, errsz)) return NULL;
   for (int i = 1; i < n; i++)
     if (!(x[i] > x[i - 1])) {
-      snprintf(err, errsz, "%s:%d: chainage %.17g overlaps the previous row (%.17g at line %d)",
+      snprintf(err, errsz, "%s:%d: chainage %.10g overlaps the previous row (%.10g at line %d)",
                path, ln[i], x[i], x[i - 1], ln[i - 1]);
       free(x);
       free(z);

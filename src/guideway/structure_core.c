@@ -72,8 +72,9 @@ int mg_struct_compile(const mgStructSpec* spec, mgStructure** out, char* err, si
   for (int k = 0; k < spec->nout; k++) {
     const mgStructOutput* o = &spec->out[k];
     if (o->line < 0 || o->line >= spec->nline || !(o->s >= 0 && o->s <= length)) {
-      snprintf(err, errsz, "outputs: point '%s' (line %d, s = %g m) outside the structure (0..%g m)",
-               o->name, o->line, o->s, length);
+      snprintf(err, errsz,
+               "outputs: point '%s' (line %d, s = %g m) outside the structure (0..%g m)", o->name,
+               o->line, o->s, length);
       return MG_ERR_INPUT;
     }
   }
@@ -224,4 +225,61 @@ int mg_struct_static_solve(const mgStructure* st, double* f, double* work) {
   if (info < 0) return MG_ERR_LAPACK;
   info = LAPACKE_dpbtrs(LAPACK_COL_MAJOR, 'U', st->ndof, st->kd, 1, work, st->ldab, f, st->ndof);
   return info == 0 ? MG_OK : MG_ERR_LAPACK;
+}
+
+int mg_struct_span_info(const mgStructure* st, int k, int* dof0, int* ndof, double* x0,
+                        double* length) {
+  if (st->kind != MG_STRUCT_MODAL_SPANS || k < 0 || k >= st->nspan) return MG_ERR_INPUT;
+  if (dof0) *dof0 = st->span_off[k];
+  if (ndof) *ndof = st->span_nm[k];
+  if (x0) *x0 = st->span_x0[k];
+  if (length) *length = st->span_L[k];
+  return MG_OK;
+}
+
+/* seed 003: recycled spans; s mod length, split across the seam */
+static double ring_local(const mgStructure* st, double s) {
+  double L = st->length, r = fmod(s, L);
+  return r < 0 ? r + L : r;
+}
+
+int mg_struct_ring_load(const mgStructure* st, int line, double s, double len, double Fz, double Fy,
+                        double* f) {
+  if (!isfinite(s) || !(len >= 0) || len > st->length) return MG_ERR_INPUT;
+  double r = ring_local(st, s);
+  int rc = mg_struct_load(st, line, r, len, Fz, Fy, f);
+  // the parts clipped at either end re-enter at the other end
+  if (rc == MG_OK && len > 0 && r + 0.5 * len > st->length)
+    rc = mg_struct_load(st, line, r - st->length, len, Fz, Fy, f);
+  if (rc == MG_OK && len > 0 && r - 0.5 * len < 0)
+    rc = mg_struct_load(st, line, r + st->length, len, Fz, Fy, f);
+  return rc;
+}
+
+int mg_struct_ring_sample(const mgStructure* st, int line, double s, double len, const double* Y,
+                          double z[3], double y[3]) {
+  if (!isfinite(s) || !(len >= 0) || len > st->length) return MG_ERR_INPUT;
+  double r = ring_local(st, s), zs[3], ys[3], za[3], ya[3];
+  int rc = mg_struct_sample(st, line, r, len, Y, zs, ys);
+  // averages and end differences are linear in the pieces: add the images
+  for (int img = -1; img <= 1 && rc == MG_OK; img += 2) {
+    double ri = r + img * st->length;
+    if (len > 0 && ri + 0.5 * len > 0 && ri - 0.5 * len < st->length) {
+      rc = mg_struct_sample(st, line, ri, len, Y, za, ya);
+      for (int d = 0; d < 3; d++) zs[d] += za[d], ys[d] += ya[d];
+    }
+  }
+  if (z) memcpy(z, zs, sizeof(zs));
+  if (y) memcpy(y, ys, sizeof(ys));
+  return rc;
+}
+
+int mg_struct_ring_reset_span(const mgStructure* st, int k, double* Y, double* V) {
+  int d0, nd;
+  if (mg_struct_span_info(st, k, &d0, &nd, NULL, NULL)) return MG_ERR_INPUT;
+  for (int i = d0; i < d0 + nd; i++) {
+    if (Y) Y[i] = 0.0;
+    if (V) V[i] = 0.0;
+  }
+  return MG_OK;
 }

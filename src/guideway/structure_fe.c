@@ -47,7 +47,8 @@ static void fe_coeffs(const mgStructure* st, int line, int a, double x, double c
   double H[3][4] = {
       {1 - 3 * t * t + 2 * t * t * t, Le * (t - 2 * t * t + t * t * t), 3 * t * t - 2 * t * t * t,
        Le * (-t * t + t * t * t)},
-      {(-6 * t + 6 * t * t) / Le, 1 - 4 * t + 3 * t * t, (6 * t - 6 * t * t) / Le, -2 * t + 3 * t * t},
+      {(-6 * t + 6 * t * t) / Le, 1 - 4 * t + 3 * t * t, (6 * t - 6 * t * t) / Le,
+       -2 * t + 3 * t * t},
       {(-6 + 12 * t) / (Le * Le), (-4 + 6 * t) / Le, (6 - 12 * t) / (Le * Le), (-2 + 6 * t) / Le}};
   double Lin[3][2] = {{1 - t, t}, {-1 / Le, 1 / Le}, {0, 0}};
   for (int d = 0; d < 3; d++) {
@@ -213,22 +214,32 @@ int mg_struct_compile_fe(const mgStructSpec* spec, mgStructure* st, char* err, s
   double L = st->length;
   // validate sections
   if (spec->nsec < 1 || spec->nsec > MG_STRUCT_MAXSEC) {
-    snprintf(err, errsz, "section: need 1 to %d section stations, got %d", MG_STRUCT_MAXSEC, spec->nsec);
+    snprintf(err, errsz, "section: need 1 to %d section stations, got %d", MG_STRUCT_MAXSEC,
+             spec->nsec);
     return MG_ERR_INPUT;
   }
   for (int i = 0; i < spec->nsec; i++) {
     const mgStructSection* s = &spec->sec[i];
     const char* bad = NULL;
     double v = 0;
-    if (!(s->A > 0)) bad = "A", v = s->A;
-    else if (!(s->Iy > 0)) bad = "Iy", v = s->Iy;
-    else if (!(s->Iz > 0)) bad = "Iz", v = s->Iz;
-    else if (!(s->J > 0)) bad = "J", v = s->J;
-    else if (!(s->E > 0)) bad = "E", v = s->E;
-    else if (!(s->G > 0)) bad = "G", v = s->G;
-    else if (!(s->rho > 0)) bad = "rho", v = s->rho;
-    else if (!(s->Ip >= 0)) bad = "Ip", v = s->Ip;
-    else if (!(s->mass_extra >= 0)) bad = "mass_extra", v = s->mass_extra;
+    if (!(s->A > 0))
+      bad = "A", v = s->A;
+    else if (!(s->Iy > 0))
+      bad = "Iy", v = s->Iy;
+    else if (!(s->Iz > 0))
+      bad = "Iz", v = s->Iz;
+    else if (!(s->J > 0))
+      bad = "J", v = s->J;
+    else if (!(s->E > 0))
+      bad = "E", v = s->E;
+    else if (!(s->G > 0))
+      bad = "G", v = s->G;
+    else if (!(s->rho > 0))
+      bad = "rho", v = s->rho;
+    else if (!(s->Ip >= 0))
+      bad = "Ip", v = s->Ip;
+    else if (!(s->mass_extra >= 0))
+      bad = "mass_extra", v = s->mass_extra;
     if (bad) {
       snprintf(err, errsz, "sections[%d]: %s must be positive, got %g", i, bad, v);
       return MG_ERR_INPUT;
@@ -239,8 +250,8 @@ int mg_struct_compile_fe(const mgStructSpec* spec, mgStructure* st, char* err, s
       return MG_ERR_INPUT;
     }
   }
-  if (spec->depth.enabled && (!(spec->depth.h_pier > 0) || !(spec->depth.h_mid > 0) ||
-                              !(spec->depth.p > 0))) {
+  if (spec->depth.enabled &&
+      (!(spec->depth.h_pier > 0) || !(spec->depth.h_mid > 0) || !(spec->depth.p > 0))) {
     snprintf(err, errsz, "depth_law: h_pier, h_mid and p must be positive");
     return MG_ERR_INPUT;
   }
@@ -261,7 +272,8 @@ int mg_struct_compile_fe(const mgStructSpec* spec, mgStructure* st, char* err, s
     }
     for (int d = 0; d < 6; d++)
       if (!(s->k[d] >= 0)) {
-        snprintf(err, errsz, "supports[%d]: spring k_%s = %g must be >= 0", i, dof_names[d], s->k[d]);
+        snprintf(err, errsz, "supports[%d]: spring k_%s = %g must be >= 0", i, dof_names[d],
+                 s->k[d]);
         return MG_ERR_INPUT;
       }
   }
@@ -278,7 +290,8 @@ int mg_struct_compile_fe(const mgStructSpec* spec, mgStructure* st, char* err, s
     if (m == 0 || bp[i] - bp[m - 1] > tolx) bp[m++] = bp[i];
   nbp = m;
   int nnode = 1;
-  for (int i = 0; i + 1 < nbp; i++) nnode += (int)ceil((bp[i + 1] - bp[i]) / spec->element_length - 1e-9);
+  for (int i = 0; i + 1 < nbp; i++)
+    nnode += (int)ceil((bp[i + 1] - bp[i]) / spec->element_length - 1e-9);
   st->nnode = nnode;
   st->node_x = malloc((size_t)nnode * sizeof(double));
   st->eq = malloc(6 * (size_t)nnode * sizeof(int));
@@ -287,7 +300,8 @@ int mg_struct_compile_fe(const mgStructSpec* spec, mgStructure* st, char* err, s
   st->node_x[nn++] = 0.0;
   for (int i = 0; i + 1 < nbp; i++) {
     int ne = (int)ceil((bp[i + 1] - bp[i]) / spec->element_length - 1e-9);
-    for (int e = 1; e <= ne; e++) st->node_x[nn++] = e == ne ? bp[i + 1] : bp[i] + (bp[i + 1] - bp[i]) * e / ne;
+    for (int e = 1; e <= ne; e++)
+      st->node_x[nn++] = e == ne ? bp[i + 1] : bp[i] + (bp[i + 1] - bp[i]) * e / ne;
   }
   // restraints and springs per node
   unsigned* fix = calloc((size_t)nnode, sizeof(unsigned));
@@ -441,8 +455,8 @@ int mg_struct_compile_fe(const mgStructSpec* spec, mgStructure* st, char* err, s
     rc = MG_ERR_MEMORY;
     goto done;
   }
-  int dofkind[6] = {MG_MODE_AXIAL, MG_MODE_LATERAL, MG_MODE_VERTICAL, MG_MODE_TORSION,
-                    MG_MODE_VERTICAL, MG_MODE_LATERAL};
+  int dofkind[6] = {MG_MODE_AXIAL,   MG_MODE_LATERAL,  MG_MODE_VERTICAL,
+                    MG_MODE_TORSION, MG_MODE_VERTICAL, MG_MODE_LATERAL};
   int* eqkind = malloc((size_t)neq * sizeof(int));
   if (!eqkind) {
     rc = MG_ERR_MEMORY;
@@ -468,7 +482,8 @@ int mg_struct_compile_fe(const mgStructSpec* spec, mgStructure* st, char* err, s
   if (dm->explicit_ab) {
     st->alpha = dm->alpha, st->beta = dm->beta;
     if (!(st->alpha >= 0) || !(st->beta >= 0)) {
-      snprintf(err, errsz, "damping: Rayleigh alpha = %g, beta = %g must be >= 0", st->alpha, st->beta);
+      snprintf(err, errsz, "damping: Rayleigh alpha = %g, beta = %g must be >= 0", st->alpha,
+               st->beta);
       rc = MG_ERR_INPUT;
       goto done;
     }
@@ -477,12 +492,13 @@ int mg_struct_compile_fe(const mgStructSpec* spec, mgStructure* st, char* err, s
     if (!(dm->freq[0] > 0) || !(dm->freq[1] > 0)) {
       int nv = 0;
       for (int j = 0; j < neq && nv < 2; j++)
-        if (st->modekind[j] == MG_MODE_VERTICAL) (nv++ == 0 ? (wa = st->omega[j]) : (wb = st->omega[j]));
+        if (st->modekind[j] == MG_MODE_VERTICAL)
+          (nv++ == 0 ? (wa = st->omega[j]) : (wb = st->omega[j]));
       if (nv < 2) wa = st->omega[0], wb = st->omega[neq > 1 ? 1 : 0];
     }
     if (!(dm->zeta[0] >= 0) || !(dm->zeta[1] >= 0) ||
-        rayleigh(wa, wb, dm->zeta[0], dm->zeta[1], &st->alpha, &st->beta) ||
-        st->alpha < 0 || st->beta < 0) {
+        rayleigh(wa, wb, dm->zeta[0], dm->zeta[1], &st->alpha, &st->beta) || st->alpha < 0 ||
+        st->beta < 0) {
       snprintf(err, errsz,
                "damping: zeta = (%g, %g) at (%g, %g) Hz gives a negative or undefined Rayleigh "
                "coefficient (alpha = %g 1/s, beta = %g s); choose ratios with "

@@ -19,8 +19,8 @@ typedef struct mgStructType {
   // add the force of a point load at x
   void (*load_point)(const mgStructure* st, int line, double x, double Fz, double Fy, double* f);
   // add the force of a uniform load (N/m) over [x1, x2]
-  void (*load_uniform)(const mgStructure* st, int line, double x1, double x2, double qz,
-                       double qy, double* f);
+  void (*load_uniform)(const mgStructure* st, int line, double x1, double x2, double qz, double qy,
+                       double* f);
 } mgStructType;
 
 extern const mgStructType mg_struct_type_modal;
@@ -33,13 +33,13 @@ struct mgStructure {
   mgtStructKind kind;
   char name[MG_STRUCT_NAMELEN];
   int ndof, kd, ldab;
-  double *M, *C, *K;     // (ldab x ndof) band storage
-  mgDofName* dofname;    // (ndof)
+  double *M, *C, *K;   // (ldab x ndof) band storage
+  mgDofName* dofname;  // (ndof)
   int nfreq;
-  double* omega;         // (nfreq) rad/s ascending
-  int* modekind;         // (nfreq) mgtModeKind
-  double alpha, beta;    // Rayleigh coefficients (FE)
-  double length;         // m
+  double* omega;       // (nfreq) rad/s ascending
+  int* modekind;       // (nfreq) mgtModeKind
+  double alpha, beta;  // Rayleigh coefficients (FE)
+  double length;       // m
   int nline;
   mgStructLine line[MG_STRUCT_MAXLINE];
   int nout;
@@ -49,7 +49,7 @@ struct mgStructure {
   double span_x0[MG_STRUCT_MAXSPAN + 1];  // m, span start chainages (+ end)
   double span_L[MG_STRUCT_MAXSPAN];
   int span_nm[MG_STRUCT_MAXSPAN];
-  int span_off[MG_STRUCT_MAXSPAN];        // first DOF of each span
+  int span_off[MG_STRUCT_MAXSPAN];  // first DOF of each span
   // FE girder
   int nnode;
   double* node_x;  // (nnode) m

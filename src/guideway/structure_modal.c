@@ -44,8 +44,8 @@ static void modal_point(const mgStructure* st, int line, double x, const double*
   y[0] = y[1] = y[2] = 0.0;
 }
 
-static void modal_integral(const mgStructure* st, int line, double x1, double x2,
-                           const double* Y, double* iz, double* iy) {
+static void modal_integral(const mgStructure* st, int line, double x1, double x2, const double* Y,
+                           double* iz, double* iy) {
   (void)line;
   double sum = 0.0;
   for (int k = span_of(st, x1); k < st->nspan && st->span_x0[k] < x2; k++) {

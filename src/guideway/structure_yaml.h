@@ -18,7 +18,7 @@ int mg_struct_spec_parse(mgYNode* node, const mgParamTable* params, mgStructSpec
 /* Parse and compile; compile errors are located at the offending key of the
  * map (e.g. `supports` for a mechanism). Returns NULL on failure; *status
  * (may be NULL) receives the status code. */
-mgStructure* mg_struct_from_yaml(mgYNode* node, const mgParamTable* params,
-                                 mgNewmarkOptions* nmopt, int* status, char* err, size_t errsz);
+mgStructure* mg_struct_from_yaml(mgYNode* node, const mgParamTable* params, mgNewmarkOptions* nmopt,
+                                 int* status, char* err, size_t errsz);
 
 #endif

@@ -77,6 +77,9 @@ int mg_plot_write(const char* path, const mgPlotSpec* spec, int nseries,
   }
   if (xmax <= xmin) xmax = xmin + 1, xmin -= 1;
   if (ymax <= ymin) ymax = ymin + 1, ymin -= 1;
+  /* log axes show the top 8 decades (PLplot labels every decade) */
+  if (spec->logy && ymax - ymin > 8) ymin = ymax - 8;
+  if (spec->logx && xmax - xmin > 8) xmin = xmax - 8;
   double py = 0.05 * (ymax - ymin);
   ymin -= py;
   ymax += py;
@@ -108,9 +111,7 @@ int mg_plot_write(const char* path, const mgPlotSpec* spec, int nseries,
   plwind(xmin, xmax, ymin, ymax);
   plcol0(1);
   plschr(0, 0.9);
-  /* on log axes label every k-th decade so that at most ~8 labels show */
-  double xt = spec->logx ? ceil((xmax - xmin) / 8.0) : 0, yt = spec->logy ? ceil((ymax - ymin) / 8.0) : 0;
-  plbox(spec->logx ? "bcnstl" : "bcnst", xt, 0, spec->logy ? "bcnstvl" : "bcnstv", yt, 0);
+  plbox(spec->logx ? "bcnstl" : "bcnst", 0, 0, spec->logy ? "bcnstvl" : "bcnstv", 0, 0);
   pllab(spec->xlabel ? spec->xlabel : "", spec->ylabel ? spec->ylabel : "",
         spec->title ? spec->title : "");
   PLINT opt[16], tcol[16], lcol[16], lsty[16], mcol[16];

@@ -150,9 +150,15 @@ static int eval_rec(const char* text, const mgParamTable* t, double* out, char* 
     return -1;
   }
   switch (k) {
-    case 0: v = floor(a); break;
-    case 1: v = ceil(a); break;
-    case 2: v = round(a); break;
+    case 0:
+      v = floor(a);
+      break;
+    case 1:
+      v = ceil(a);
+      break;
+    case 2:
+      v = round(a);
+      break;
     default:
       if (b == 0) {
         free(buf);

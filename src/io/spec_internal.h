@@ -19,10 +19,10 @@
 #define MG_LOAD_ERRSZ 1024     /* internal error buffer */
 
 /* value flags of the scalar readers (values shared with magnet.h) */
-#define MG_LD_POSITIVE 1u  /* > 0 */
-#define MG_LD_NONNEG 2u    /* >= 0 */
-#define MG_LD_REQUIRED 4u  /* key must be present */
-#define MG_LD_INTEGER 8u   /* integer value */
+#define MG_LD_POSITIVE 1u /* > 0 */
+#define MG_LD_NONNEG 2u   /* >= 0 */
+#define MG_LD_REQUIRED 4u /* key must be present */
+#define MG_LD_INTEGER 8u  /* integer value */
 
 /* Storage owned by a spec beyond its arrays: copies of the file names that
  * mgSrcLoc.file points to. */
@@ -34,13 +34,13 @@ typedef struct mgSpecArena {
 /* Loader context. */
 typedef struct mgLoad {
   mgSpec* spec;
-  char* err;                 /* MG_LOAD_ERRSZ bytes */
-  mgParamTable* par;         /* parameter scope of the current file (+ repeat indices) */
-  const char* file;          /* current file name (arena copy) */
-  int main;                  /* 1 while loading the main file */
-  char prefix[MG_NAME_MAX];  /* prepended to element names and body references */
-  double offset[3];          /* m, added to body positions and vehicle-frame points */
-  int depth;                 /* include depth (0: main file) */
+  char* err;                /* MG_LOAD_ERRSZ bytes */
+  mgParamTable* par;        /* parameter scope of the current file (+ repeat indices) */
+  const char* file;         /* current file name (arena copy) */
+  int main;                 /* 1 while loading the main file */
+  char prefix[MG_NAME_MAX]; /* prepended to element names and body references */
+  double offset[3];         /* m, added to body positions and vehicle-frame points */
+  int depth;                /* include depth (0: main file) */
   char* stack[MG_INCLUDE_DEPTH_MAX + 2];            /* canonical paths of the open files */
   const char* stack_name[MG_INCLUDE_DEPTH_MAX + 2]; /* their names as opened */
   int cap_param;
@@ -113,8 +113,8 @@ int mg_load_enum(mgLoad* L, mgYNode* map, const char* key, const char* const* na
 int mg_load_dir(mgLoad* L, mgYNode* map, const char* key, const double def[3], int* given,
                 double out[3]);
 /* Points: `point: [x,y,z]` or `points: [[..], ..]`; *pt malloc'd (npt x 3). */
-int mg_load_points(mgLoad* L, mgYNode* map, const char* ctx, int required, double** pt,
-                   int* npt, const mgYNode** where);
+int mg_load_points(mgLoad* L, mgYNode* map, const char* ctx, int required, double** pt, int* npt,
+                   const mgYNode** where);
 /* Body reference (prefixed): index, or MG_TRACK_BODY if allow_track and "track". */
 int mg_load_body_ref(mgLoad* L, mgYNode* map, const char* key, int allow_track, const char* ctx,
                      int* out);
@@ -138,11 +138,11 @@ typedef int (*mgLoadElemFn)(mgLoad* L, mgYNode* elem, int index);
 int mg_load_list(mgLoad* L, mgYNode* list, const char* key, mgLoadElemFn fn);
 
 /* ---- element loaders (one instance each) */
-int mg_load_body(mgLoad* L, mgYNode* elem, int index);        /* spec_load_bodies.c */
-int mg_load_connection(mgLoad* L, mgYNode* elem, int index);  /* spec_load_elements.c */
-int mg_load_contact(mgLoad* L, mgYNode* elem, int index);     /* spec_load_elements.c */
-int mg_load_magnet(mgLoad* L, mgYNode* elem, int index);      /* spec_load_magnets.c */
-int mg_load_include(mgLoad* L, mgYNode* elem, int index);     /* spec_load.c */
+int mg_load_body(mgLoad* L, mgYNode* elem, int index);       /* spec_load_bodies.c */
+int mg_load_connection(mgLoad* L, mgYNode* elem, int index); /* spec_load_elements.c */
+int mg_load_contact(mgLoad* L, mgYNode* elem, int index);    /* spec_load_elements.c */
+int mg_load_magnet(mgLoad* L, mgYNode* elem, int index);     /* spec_load_magnets.c */
+int mg_load_include(mgLoad* L, mgYNode* elem, int index);    /* spec_load.c */
 
 /* ---- spec_load_scene.c (main file only) */
 int mg_load_track(mgLoad* L, mgYNode* node);

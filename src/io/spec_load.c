@@ -11,11 +11,11 @@
 #include "io/spec_internal.h"
 #include "maglev/spec.h"
 
-static const char* const top_keys[] = {"parameters", "include", "bodies",   "connections",
-                                       "magnets",    "contacts", "vehicles", "track",
+static const char* const top_keys[] = {"parameters", "include",  "bodies",      "connections",
+                                       "magnets",    "contacts", "vehicles",    "track",
                                        "scenario",   "solver",   "description", NULL};
-static const char* const include_keys[] = {"file", "prefix", "offset", "parameters", "repeat",
-                                           NULL};
+static const char* const include_keys[] = {"file",       "prefix", "offset",
+                                           "parameters", "repeat", NULL};
 
 static char* xstrdup(const char* s) {
   size_t n = strlen(s) + 1;
@@ -87,8 +87,7 @@ static int load_file(mgLoad* L, const char* path, const mgParamOverride* ov, int
   mgSpec* s = L->spec;
   char* canon = realpath(path, NULL);
   if (incnode) {
-    if (!canon)
-      return mg_yerr(incnode, "file", L->err, MG_LOAD_ERRSZ, "cannot open '%s'", path);
+    if (!canon) return mg_yerr(incnode, "file", L->err, MG_LOAD_ERRSZ, "cannot open '%s'", path);
     for (int i = 0; i <= L->depth; i++)
       if (L->stack[i] && strcmp(L->stack[i], canon) == 0) {
         char msg[700];
@@ -269,8 +268,7 @@ static int parse_sets(mgLoad* L, int nset, const char* const* set, mgParamOverri
   return 0;
 }
 
-mgSpec* mg_spec_load(const char* path, int nset, const char* const* set, char* err,
-                     size_t errsz) {
+mgSpec* mg_spec_load(const char* path, int nset, const char* const* set, char* err, size_t errsz) {
   char ebuf[MG_LOAD_ERRSZ];
   ebuf[0] = 0;
   mgLoad L;

@@ -4,9 +4,9 @@
 
 #include "io/spec_internal.h"
 
-static const char* const body_keys[] = {"name",    "mass",    "inertia",          "position",
-                                        "dof",     "initial", "initial_velocity", "vehicle",
-                                        "repeat",  NULL};
+static const char* const body_keys[] = {"name",   "mass",    "inertia",          "position",
+                                        "dof",    "initial", "initial_velocity", "vehicle",
+                                        "repeat", NULL};
 static const char* const dof_names[] = {"x", "y", "z", "roll", "pitch", "yaw", NULL};
 
 static int load_dof(mgLoad* L, mgYNode* map, unsigned char free_[6]) {

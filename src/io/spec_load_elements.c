@@ -76,10 +76,9 @@ int mg_load_connection(mgLoad* L, mgYNode* m, int index) {
   return 0;
 }
 
-static const char* const contact_keys[] = {"name",     "body",     "point",    "points",
-                                           "normal",   "gap",      "stiffness", "damping",
-                                           "friction", "slip_velocity", "enabled", "repeat",
-                                           NULL};
+static const char* const contact_keys[] = {
+    "name",    "body",     "point",         "points",  "normal", "gap", "stiffness",
+    "damping", "friction", "slip_velocity", "enabled", "repeat", NULL};
 
 int mg_load_contact(mgLoad* L, mgYNode* m, int index) {
   mgSpec* s = L->spec;
@@ -92,8 +91,8 @@ int mg_load_contact(mgLoad* L, mgYNode* m, int index) {
   for (int i = 0; i < s->ncontact; i++)
     if (strcmp(s->contact[i].name, name) == 0)
       return mg_yerr(nn, "name", L->err, MG_LOAD_ERRSZ,
-                     "duplicate contact name '%s' (first at %s:%d)", name,
-                     s->contact[i].loc.file, s->contact[i].loc.line);
+                     "duplicate contact name '%s' (first at %s:%d)", name, s->contact[i].loc.file,
+                     s->contact[i].loc.line);
   mgSpecContact* c = mg_load_grow((void**)&s->contact, &L->cap_contact, s->ncontact, sizeof(*c));
   if (!c) return mg_yerr(m, "name", L->err, MG_LOAD_ERRSZ, "out of memory");
   memcpy(c->name, name, sizeof(name));

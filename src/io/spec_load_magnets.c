@@ -12,10 +12,10 @@
 #define M_PI 3.14159265358979323846
 #endif
 
-static const char* const mag_keys[] = {
-    "name",    "model",   "body",     "point",  "points", "point_names",   "axis",
-    "lateral", "cant",    "S0",       "F0",     "length", "lateral_shift", "line",
-    "enabled", "accel",   "sensor",   "repeat", NULL};
+static const char* const mag_keys[] = {"name",        "model",  "body",          "point", "points",
+                                       "point_names", "axis",   "lateral",       "cant",  "S0",
+                                       "F0",          "length", "lateral_shift", "line",  "enabled",
+                                       "accel",       "sensor", "repeat",        NULL};
 #define NMAGKEYS ((int)(sizeof(mag_keys) / sizeof(mag_keys[0])) - 1)
 
 static const char* const accel_names[] = {"ideal", "sensor", NULL};
@@ -47,8 +47,8 @@ static int load_model(mgLoad* L, mgYNode* m, const char* ctx, const mgMagnetType
   list[0] = 0;
   for (int i = 0; names[i] && o < sizeof(list); i++)
     o += (size_t)snprintf(list + o, sizeof(list) - o, "%s%s", i ? ", " : "", names[i]);
-  return mg_yerr(nd, "model", L->err, MG_LOAD_ERRSZ, "unknown magnet model '%s' (known: %s)",
-                 model, list);
+  return mg_yerr(nd, "model", L->err, MG_LOAD_ERRSZ, "unknown magnet model '%s' (known: %s)", model,
+                 list);
 }
 
 /* is a point name used by an earlier magnet (or earlier in this one)? */
@@ -86,8 +86,8 @@ static int load_point_names(mgLoad* L, mgYNode* m, mgSpecMagnet* g) {
       char tmp[2 * MG_NAME_MAX];
       snprintf(tmp, sizeof(tmp), "%s.%d", g->name, j + 1);
       if (strlen(tmp) > MG_NAME_MAX - 1)
-        return mg_yerr(at, "name", L->err, MG_LOAD_ERRSZ, "point name '%s' too long (max %d)",
-                       tmp, MG_NAME_MAX - 1);
+        return mg_yerr(at, "name", L->err, MG_LOAD_ERRSZ, "point name '%s' too long (max %d)", tmp,
+                       MG_NAME_MAX - 1);
       memcpy(nm, tmp, MG_NAME_MAX);
     }
     const char* owner = point_name_owner(s, s->nmag - 1, nm);
@@ -224,8 +224,8 @@ int mg_load_magnet(mgLoad* L, mgYNode* m, int index) {
   if (g->npoint < type->min_points || g->npoint > type->max_points) {
     if (type->min_points == type->max_points)
       return mg_yerr(where, "points", L->err, MG_LOAD_ERRSZ,
-                     "model %s takes %d point%s per magnet (got %d)", type->name,
-                     type->min_points, type->min_points == 1 ? "" : "s", g->npoint);
+                     "model %s takes %d point%s per magnet (got %d)", type->name, type->min_points,
+                     type->min_points == 1 ? "" : "s", g->npoint);
     return mg_yerr(where, "points", L->err, MG_LOAD_ERRSZ,
                    "model %s takes %d to %d points per magnet (got %d)", type->name,
                    type->min_points, type->max_points, g->npoint);

@@ -127,7 +127,8 @@ int mg_load_speed(mgLoad* L, mgYNode* node, mgSpecVehicle* veh) {
     veh->speed /= 3.6;
   }
   if (veh->speed_mode == MG_SPEED_CONSTANT && !hv && !hk)
-    return mg_yerr(node, "v", L->err, MG_LOAD_ERRSZ, "required key missing in speed (mode constant)");
+    return mg_yerr(node, "v", L->err, MG_LOAD_ERRSZ,
+                   "required key missing in speed (mode constant)");
   if (veh->speed_mode == MG_SPEED_PROFILE && !hp)
     return mg_yerr(node, "profile", L->err, MG_LOAD_ERRSZ,
                    "required key missing in speed (mode profile)");
@@ -137,8 +138,8 @@ int mg_load_speed(mgLoad* L, mgYNode* node, mgSpecVehicle* veh) {
 
 /* ---- scenario */
 
-static const char* const scenario_keys[] = {"duration",  "rate", "gravity", "speed",
-                                            "x0",        "stop_kinetic_energy",
+static const char* const scenario_keys[] = {"duration",      "rate",   "gravity",
+                                            "speed",         "x0",     "stop_kinetic_energy",
                                             "stop_min_time", "output", NULL};
 
 int mg_load_scenario(mgLoad* L, mgYNode* node, mgSpecVehicle* defveh) {
@@ -152,8 +153,7 @@ int mg_load_scenario(mgLoad* L, mgYNode* node, mgSpecVehicle* defveh) {
                   &sc->duration) ||
       mg_load_num(L, node, "rate", 1000, MG_LD_POSITIVE, "scenario", &sc->rate) ||
       mg_load_num(L, node, "gravity", g, 0, "scenario", &sc->gravity) ||
-      mg_load_num(L, node, "stop_kinetic_energy", 0, MG_LD_NONNEG, "scenario",
-                  &sc->stop_kinetic) ||
+      mg_load_num(L, node, "stop_kinetic_energy", 0, MG_LD_NONNEG, "scenario", &sc->stop_kinetic) ||
       mg_load_num(L, node, "stop_min_time", 0, MG_LD_NONNEG, "scenario", &sc->stop_min_time) ||
       mg_load_num(L, node, "x0", 0, 0, "scenario", &defveh->x0))
     return -1;
@@ -182,8 +182,8 @@ int mg_load_scenario(mgLoad* L, mgYNode* node, mgSpecVehicle* defveh) {
 
 /* ---- vehicles */
 
-static const char* const vehicle_keys[] = {"name", "line", "direction", "speed", "x0", "repeat",
-                                           NULL};
+static const char* const vehicle_keys[] = {"name", "line",   "direction", "speed",
+                                           "x0",   "repeat", NULL};
 
 /* copy speed settings (profile arrays duplicated) */
 static int copy_speed(mgSpecVehicle* d, const mgSpecVehicle* s) {

@@ -9,10 +9,10 @@
 
 typedef struct {
   const char* name;
-  const char* text;      /* expression (or number) */
-  const mgYNode* node;   /* value node, NULL for predefined g */
-  int from_set;          /* text comes from --set */
-  int has_value;         /* value given (include override) */
+  const char* text;    /* expression (or number) */
+  const mgYNode* node; /* value node, NULL for predefined g */
+  int from_set;        /* text comes from --set */
+  int has_value;       /* value given (include override) */
   double value;
   int done;
 } Def;
@@ -109,8 +109,7 @@ static int report_unresolved(mgLoad* L, Def* d, int n, const mgParamTable* t) {
   return rc;
 }
 
-int mg_load_params(mgLoad* L, mgYNode* map, const mgParamOverride* ov, int nov,
-                   mgParamTable* out) {
+int mg_load_params(mgLoad* L, mgYNode* map, const mgParamOverride* ov, int nov, mgParamTable* out) {
   memset(out, 0, sizeof(*out));
   if (map && mg_load_want_map(L, map, "parameters")) return -1;
   int nmap = map ? map->n : 0;

@@ -12,6 +12,8 @@
 
 #include "io/spec_internal.h"
 
+#define MG_REPEAT_MAX 1000000 /* instances per repeat level */
+
 static const char* const repeat_keys[] = {"count", "index", "from", NULL};
 
 static int run_level(mgLoad* L, mgYNode* elem, int index, mgYNode* const* lev, int nlev,
@@ -26,6 +28,9 @@ static int run_level(mgLoad* L, mgYNode* elem, int index, mgYNode* const* lev, i
   if (count < 1)
     return mg_yerr(mg_ymap_get(r, "count"), "count", L->err, MG_LOAD_ERRSZ,
                    "must be a positive integer (got %g)", count);
+  if (count > MG_REPEAT_MAX)
+    return mg_yerr(mg_ymap_get(r, "count"), "count", L->err, MG_LOAD_ERRSZ,
+                   "too large (got %g, max %d)", count, MG_REPEAT_MAX);
   const char* idx = "i";
   const mgYNode* in = NULL;
   if (mg_load_str(L, r, "index", 0, "repeat", &in, &idx)) return -1;

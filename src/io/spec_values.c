@@ -48,10 +48,11 @@ int mg_load_keys(mgLoad* L, const mgYNode* map, const char* const* allowed, cons
 
 int mg_load_scalar(mgLoad* L, const mgYNode* node, const char* key, double* out) {
   if (node->kind != MG_YSCALAR)
-    return mg_yerr(node, key, L->err, MG_LOAD_ERRSZ,
-                   "expected a number or expression, got %s", kind_name(node));
+    return mg_yerr(node, key, L->err, MG_LOAD_ERRSZ, "expected a number or expression, got %s",
+                   kind_name(node));
   if (!node->str[0])
-    return mg_yerr(node, key, L->err, MG_LOAD_ERRSZ, "expected a number or expression, got nothing");
+    return mg_yerr(node, key, L->err, MG_LOAD_ERRSZ,
+                   "expected a number or expression, got nothing");
   char msg[600];
   if (mg_load_eval(node->str, L->par, out, msg, sizeof(msg)))
     return mg_yerr(node, key, L->err, MG_LOAD_ERRSZ, "%s", msg);
@@ -89,8 +90,8 @@ int mg_load_vec3_node(mgLoad* L, const mgYNode* node, const char* key, unsigned 
     return mg_yerr(node, key, L->err, MG_LOAD_ERRSZ, "expected a list of 3 numbers, got %s",
                    kind_name(node));
   if (node->n != 3)
-    return mg_yerr(node, key, L->err, MG_LOAD_ERRSZ,
-                   "expected a list of 3 numbers, got %d item%s", node->n, node->n == 1 ? "" : "s");
+    return mg_yerr(node, key, L->err, MG_LOAD_ERRSZ, "expected a list of 3 numbers, got %d item%s",
+                   node->n, node->n == 1 ? "" : "s");
   for (int i = 0; i < 3; i++) {
     double v;
     if (mg_load_scalar(L, node->item[i], key, &v)) return -1;
@@ -169,8 +170,7 @@ int mg_load_subst(mgLoad* L, const mgYNode* node, const char* key, const char* t
                   size_t n) {
   size_t o = 0;
   for (const char* s = text; *s;) {
-    if (*s == '}')
-      return mg_yerr(node, key, L->err, MG_LOAD_ERRSZ, "unbalanced '}' in '%s'", text);
+    if (*s == '}') return mg_yerr(node, key, L->err, MG_LOAD_ERRSZ, "unbalanced '}' in '%s'", text);
     if (*s != '{') {
       if (o + 1 >= n) goto toolong;
       out[o++] = *s++;
@@ -257,8 +257,7 @@ int mg_load_enum(mgLoad* L, mgYNode* map, const char* key, const char* const* na
   if (s)
     return mg_yerr(nd, key, L->err, MG_LOAD_ERRSZ, "unknown value '%s' (did you mean '%s'?)",
                    nd->str, s);
-  return mg_yerr(nd, key, L->err, MG_LOAD_ERRSZ, "unknown value '%s' (allowed: %s)", nd->str,
-                 list);
+  return mg_yerr(nd, key, L->err, MG_LOAD_ERRSZ, "unknown value '%s' (allowed: %s)", nd->str, list);
 }
 
 int mg_load_dir(mgLoad* L, mgYNode* map, const char* key, const double def[3], int* given,
@@ -289,8 +288,8 @@ int mg_load_dir(mgLoad* L, mgYNode* map, const char* key, const double def[3], i
   return 0;
 }
 
-int mg_load_points(mgLoad* L, mgYNode* map, const char* ctx, int required, double** pt,
-                   int* npt, const mgYNode** where) {
+int mg_load_points(mgLoad* L, mgYNode* map, const char* ctx, int required, double** pt, int* npt,
+                   const mgYNode** where) {
   mgYNode* one = mg_ymap_get(map, "point");
   mgYNode* many = mg_ymap_get(map, "points");
   *pt = NULL;
@@ -307,7 +306,8 @@ int mg_load_points(mgLoad* L, mgYNode* map, const char* ctx, int required, doubl
   int n = 1;
   if (many) {
     if (mg_load_want_seq(L, many, "points")) return -1;
-    if (many->n < 1) return mg_yerr(many, "points", L->err, MG_LOAD_ERRSZ, "needs at least one point");
+    if (many->n < 1)
+      return mg_yerr(many, "points", L->err, MG_LOAD_ERRSZ, "needs at least one point");
     n = many->n;
   }
   double* p = malloc((size_t)n * 3 * sizeof(double));
@@ -338,7 +338,8 @@ int mg_load_body_ref(mgLoad* L, mgYNode* map, const char* key, int allow_track, 
   if (!nd) return mg_yerr(map, key, L->err, MG_LOAD_ERRSZ, "required key missing in %s", ctx);
   if (nd->kind == MG_YSCALAR && strcmp(nd->str, "track") == 0) {
     if (!allow_track)
-      return mg_yerr(nd, key, L->err, MG_LOAD_ERRSZ, "'track' is not allowed here (a body is needed)");
+      return mg_yerr(nd, key, L->err, MG_LOAD_ERRSZ,
+                     "'track' is not allowed here (a body is needed)");
     *out = MG_TRACK_BODY;
     return 0;
   }
@@ -377,7 +378,9 @@ int mg_load_line_ref(mgLoad* L, mgYNode* map, const char* key, int* out) {
   for (int i = 0; i < tr->nline && n < 16; i++) l[n++] = tr->line[i].name;
   l[n] = NULL;
   const char* s = mg_did_you_mean(name, l);
-  if (s) return mg_yerr(nd, key, L->err, MG_LOAD_ERRSZ, "unknown line '%s' (did you mean '%s'?)", name, s);
+  if (s)
+    return mg_yerr(nd, key, L->err, MG_LOAD_ERRSZ, "unknown line '%s' (did you mean '%s'?)", name,
+                   s);
   return mg_yerr(nd, key, L->err, MG_LOAD_ERRSZ, "unknown line '%s'", name);
 }
 

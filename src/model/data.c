@@ -27,6 +27,23 @@ mgData* mg_data_create(const mgModel* m) {
   d->contact_N = zalloc((size_t)m->ncpt, sizeof(double));
   d->conn_f = zalloc((size_t)s->nconn * 3, sizeof(double));
   d->conn_d = zalloc((size_t)s->nconn * 3, sizeof(double));
+  size_t nsd = (size_t)m->nsd, np = (size_t)m->nmagpt, nv = (size_t)s->nvehicle;
+  d->st_acc = zalloc(nsd, sizeof(double));
+  d->st_f = zalloc(nsd, sizeof(double));
+  d->st_tmp = zalloc(nsd, sizeof(double));
+  d->pt_s = zalloc(np, sizeof(double));
+  d->pt_w = zalloc(6 * np, sizeof(double));
+  d->pt_irr = zalloc(np, sizeof(double));
+  d->pt_dirr = zalloc(np, sizeof(double));
+  d->pt_beam = zalloc(np, sizeof(double));
+  d->veh_s = zalloc(nv, sizeof(double));
+  d->veh_v = zalloc(nv, sizeof(double));
+  d->veh_a = zalloc(nv, sizeof(double));
+  if (!d->st_acc || !d->st_f || !d->st_tmp || !d->pt_s || !d->pt_w || !d->pt_irr || !d->pt_dirr ||
+      !d->pt_beam || !d->veh_s || !d->veh_v || !d->veh_a) {
+    mg_data_free(d);
+    return NULL;
+  }
   if (!d->x || !d->xdot || !d->Q || !d->qacc || !d->body_u || !d->body_v || !d->body_a ||
       !d->kin || !d->fa || !d->fl || !d->mag_chan || !d->contact_N || !d->conn_f || !d->conn_d) {
     mg_data_free(d);
@@ -53,5 +70,16 @@ void mg_data_free(mgData* d) {
   free(d->contact_N);
   free(d->conn_f);
   free(d->conn_d);
+  free(d->st_acc);
+  free(d->st_f);
+  free(d->st_tmp);
+  free(d->pt_s);
+  free(d->pt_w);
+  free(d->pt_irr);
+  free(d->pt_dirr);
+  free(d->pt_beam);
+  free(d->veh_s);
+  free(d->veh_v);
+  free(d->veh_a);
   free(d);
 }

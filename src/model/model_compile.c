@@ -8,6 +8,7 @@
 
 #include "maglev/model.h"
 #include "maglev/status.h"
+#include "guideway/guideway_runtime.h"
 #include "model/model_internal.h"
 
 static const char* const dof_names[6] = {"x", "y", "z", "roll", "pitch", "yaw"};
@@ -233,6 +234,7 @@ mgModel* mg_model_load(const char* path, int nset, const char* const* set, char*
 
 void mg_model_free(mgModel* m) {
   if (!m) return;
+  mg_guideway_free(m);
   mg_spec_free(m->spec);
   free(m->body_root);
   free(m->body_T);

@@ -6,6 +6,8 @@
 #include <string.h>
 
 #include "maglev/model.h"
+#include "guideway/guideway_runtime.h"
+#include "maglev/structure.h"
 #include "model/model_internal.h"
 
 int mg_model_layout(mgModel* m, char* err, size_t errsz) {
@@ -73,6 +75,14 @@ int mg_model_layout(mgModel* m, char* err, size_t errsz) {
       mg_point_map_make(m, s->contact[c].body, &s->contact[c].point[3 * i], &m->cpt_map[k]);
     }
 
+  /* guideway; in the monolithic coupling the structure's displacements and
+   * velocities join the state vector */
+  if (mg_guideway_compile(m, err, errsz)) return -1;
+  if (m->st && s->solver.coupling == MG_COUPLING_MONOLITHIC) {
+    m->st_x = m->nx;
+    m->nx += 2 * m->nsd;
+  }
+
   /* initial state and state names */
   int nx = m->nx;
   m->x0 = calloc((size_t)(nx ? nx : 1), sizeof(double));
@@ -93,8 +103,8 @@ int mg_model_layout(mgModel* m, char* err, size_t errsz) {
       const char* sn = mg->type->state_name ? mg->type->state_name(mg, j) : "state";
       /* "unit.name" when the name is unique within the unit, else "unit.name<j>" */
       int dup = 0;
-      for (int k = 0; k < m->mag_nz[u] && mg->type->state_name; k++)
-        if (k != j && strcmp(mg->type->state_name(mg, k), sn) == 0) dup = 1;
+      for (int o = 0; o < m->mag_nz[u] && mg->type->state_name; o++)
+        if (o != j && strcmp(mg->type->state_name(mg, o), sn) == 0) dup = 1;
       if (dup)
         snprintf(m->state_name[m->mag_z[u] + j], MG_CHAN_NAME_MAX, "%s.%s%d", mg->name, sn, j);
       else
@@ -107,6 +117,15 @@ int mg_model_layout(mgModel* m, char* err, size_t errsz) {
     const char* pn = mg->point_name[q - m->mag_pt0[m->pt_mag[q]]];
     snprintf(m->state_name[m->pt_sensor[q]], MG_CHAN_NAME_MAX, "%s.sensor_x", pn);
     snprintf(m->state_name[m->pt_sensor[q] + 1], MG_CHAN_NAME_MAX, "%s.sensor_v", pn);
+  }
+  if (m->st_x >= 0) {
+    const char* sn = s->track.structure->name[0] ? s->track.structure->name : "structure";
+    for (int i = 0; i < m->nsd; i++) {
+      snprintf(m->state_name[m->st_x + i], MG_CHAN_NAME_MAX, "%s.%s", sn,
+               mg_struct_dof_name(m->st, i));
+      snprintf(m->state_name[m->st_x + m->nsd + i], MG_CHAN_NAME_MAX, "%s.v_%s", sn,
+               mg_struct_dof_name(m->st, i));
+    }
   }
   for (int i = 0; i < nx; i++)
     if (!isfinite(m->x0[i])) {

@@ -4,15 +4,26 @@
 void mgu_band_symv(int n, int kd, int ldab, const double* ab, double alpha, const double* x,
                    double beta, double* y) {
   for (int i = 0; i < n; i++) y[i] = (beta == 0.0) ? 0.0 : beta * y[i];
+  // column j holds A(j-kd..j, j): upper part scatters into y, its transpose
+  // gathers from x (x and y must not overlap)
   for (int j = 0; j < n; j++) {
-    const double* col = ab + (long)j * ldab + kd - j;  // col[i] = A(i,j)
-    int i0 = j - kd > 0 ? j - kd : 0;
-    double sum = 0.0, axj = alpha * x[j];
-    for (int i = i0; i < j; i++) {
-      y[i] += axj * col[i];
-      sum += col[i] * x[i];
+    int i0 = j - kd > 0 ? j - kd : 0, m = j - i0;
+    const double* restrict col = ab + (long)j * ldab + kd - m;  // col[k] = A(i0+k, j)
+    const double* restrict xx = x + i0;
+    double* restrict yy = y + i0;
+    double axj = alpha * x[j], s0 = 0.0, s1 = 0.0;
+    int k = 0;
+    for (; k + 1 < m; k += 2) {
+      yy[k] += axj * col[k];
+      yy[k + 1] += axj * col[k + 1];
+      s0 += col[k] * xx[k];
+      s1 += col[k + 1] * xx[k + 1];
     }
-    y[j] += axj * col[j] + alpha * sum;
+    for (; k < m; k++) {
+      yy[k] += axj * col[k];
+      s0 += col[k] * xx[k];
+    }
+    y[j] += axj * col[m] + alpha * (s0 + s1);
   }
 }
 

@@ -20,9 +20,9 @@ struct mgNewmark {
   mgBandSystem sys;  // borrowed matrices
   double dt, gamma, beta;
   double a[8];
-  double* keff;   // (ldab x n) Cholesky factor of the effective stiffness
-  double* mfac;   // (ldab x n) Cholesky factor of M
-  double* buf;    // (8 n) storage of the vectors below (commit swaps pointers)
+  double* keff;          // (ldab x n) Cholesky factor of the effective stiffness
+  double* mfac;          // (ldab x n) Cholesky factor of M
+  double* buf;           // (8 n) storage of the vectors below (commit swaps pointers)
   double *Y, *V, *A;     // committed state (n)
   double *Yt, *Vt, *At;  // trial state (n)
   double *r, *t;         // scratch (n)
@@ -38,7 +38,9 @@ void mg_newmark_default_options(mgNewmarkOptions* opt) {
 
 int mg_newmark_check_options(const mgNewmarkOptions* opt, char* err, size_t errsz) {
   if (!(opt->beta > 0) || !(opt->gamma > 0) || !isfinite(opt->beta) || !isfinite(opt->gamma)) {
-    if (err) snprintf(err, errsz, "newmark: gamma = %g, beta = %g must be positive", opt->gamma, opt->beta);
+    if (err)
+      snprintf(err, errsz, "newmark: gamma = %g, beta = %g must be positive", opt->gamma,
+               opt->beta);
     return MG_ERR_INPUT;
   }
   double bmin = 0.25 * (opt->gamma + 0.5) * (opt->gamma + 0.5);
@@ -73,7 +75,9 @@ int mg_newmark_create(const mgBandSystem* sys, double dt, const mgNewmarkOptions
   int rc = mg_newmark_check_options(&o, err, errsz);
   if (rc) return rc;
   if (!(dt > 0) || !isfinite(dt) || sys->n <= 0 || sys->kd < 0 || sys->ldab < sys->kd + 1) {
-    if (err) snprintf(err, errsz, "newmark: invalid dt = %g or system (n = %d, kd = %d)", dt, sys->n, sys->kd);
+    if (err)
+      snprintf(err, errsz, "newmark: invalid dt = %g or system (n = %d, kd = %d)", dt, sys->n,
+               sys->kd);
     return MG_ERR_INPUT;
   }
   mgNewmark* nm = calloc(1, sizeof(*nm));
@@ -121,7 +125,9 @@ int mg_newmark_create(const mgBandSystem* sys, double dt, const mgNewmarkOptions
   memcpy(nm->mfac, sys->M, nb * sizeof(double));
   info = LAPACKE_dpbtrf(LAPACK_COL_MAJOR, 'U', n, sys->kd, nm->mfac, sys->ldab);
   if (info != 0) {
-    if (err) snprintf(err, errsz, "newmark: mass matrix not positive definite (dpbtrf info %d)", (int)info);
+    if (err)
+      snprintf(err, errsz, "newmark: mass matrix not positive definite (dpbtrf info %d)",
+               (int)info);
     mg_newmark_free(nm);
     return info > 0 ? MG_ERR_SINGULAR : MG_ERR_LAPACK;
   }
@@ -177,6 +183,13 @@ int mg_newmark_predict(mgNewmark* nm, const double* f_next, double* Y_next) {
   }
   if (Y_next) memcpy(Y_next, nm->Yt, (size_t)n * sizeof(double));
   nm->have_trial = 1;
+  return MG_OK;
+}
+
+int mg_newmark_zero_range(mgNewmark* nm, int first, int count) {
+  if (first < 0 || count < 0 || first + count > nm->sys.n) return MG_ERR_INPUT;
+  for (int i = first; i < first + count; i++) nm->Y[i] = nm->V[i] = nm->A[i] = 0.0;
+  nm->have_trial = 0;
   return MG_OK;
 }
 

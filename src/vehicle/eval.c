@@ -8,6 +8,7 @@
 
 #include "maglev/model.h"
 #include "maglev/status.h"
+#include "guideway/guideway_runtime.h"
 #include "model/model_internal.h"
 
 /* spring-dampers between bodies or to the track (spec.h: F2 = f0 - k d - c d') */
@@ -64,7 +65,7 @@ static void contact_forces(const mgModel* m, mgData* d, const double* q, const d
     d->contact_N[k] = N;
     if (N == 0) continue;
     /* sliding velocity relative to the track includes the vehicle speed */
-    double vr[3] = {v[0] + d->v, v[1], v[2]};
+    double vr[3] = {v[0] + d->veh_v[s->body[ct->body].vehicle], v[1], v[2]};
     double vn = mg_dot3(n, vr), vt[3], f[3];
     for (int a = 0; a < 3; a++) vt[a] = vr[a] - vn * n[a];
     double sl = sqrt(mg_dot3(vt, vt) + ct->v_slip * ct->v_slip);
@@ -88,16 +89,19 @@ static int magnet_forces(const mgModel* m, mgData* d, double t, const double* x)
       mg_map_apply(pm->P, pm->dof, q, uu);
       mg_map_apply(pm->P, pm->dof, qd, vv);
       mgMagnetKin* k = &d->kin[p];
+      /* guideway displacement w (vehicle axes) and its rate at the point */
+      const double* w = &d->pt_w[6 * p];
+      double wv[3] = {0, w[0], w[1]}, wr[3] = {0, w[2], w[3]};
       k->disp = mg_dot3(mg->axis, uu);
-      k->track = 0;
-      k->track_acc = 0;
+      k->track = mg_dot3(mg->axis, wv);
+      k->track_acc = 0; /* set in phase 2 */
       k->gap = mg->S0 - k->disp + k->track;
-      k->gapdot = -mg_dot3(mg->axis, vv);
-      k->shift = mg_dot3(mg->lateral, uu) + mg->lateral_shift;
-      k->shiftdot = mg_dot3(mg->lateral, vv);
+      k->gapdot = -mg_dot3(mg->axis, vv) + mg_dot3(mg->axis, wr);
+      k->shift = mg_dot3(mg->lateral, uu) + mg->lateral_shift - mg_dot3(mg->lateral, wv);
+      k->shiftdot = mg_dot3(mg->lateral, vv) - mg_dot3(mg->lateral, wr);
       if (m->pt_sensor[p] >= 0) {
-        double w = 2 * M_PI * mg->sensor_freq;
-        k->accel = -w * w * x[m->pt_sensor[p]]; /* a = (k/m) dx, seed 004 §29.3.3 */
+        double om = 2 * M_PI * mg->sensor_freq;
+        k->accel = -om * om * x[m->pt_sensor[p]]; /* a = (k/m) dx, seed 004 §29.3.3 */
       } else {
         k->accel = 0; /* ideal: set in phase 2 */
       }
@@ -133,12 +137,15 @@ static int magnet_derivs(const mgModel* m, mgData* d, double t, const double* x,
       double aa[3];
       mg_map_apply(pm->P, pm->dof, d->qacc, aa);
       double acc = mg_dot3(mg->axis, aa);
+      const double* w = &d->pt_w[6 * p];
+      double wa[3] = {0, w[4], w[5]};
+      d->kin[p].track_acc = mg_dot3(mg->axis, wa);
       int si = m->pt_sensor[p];
       if (si >= 0) {
         /* proof mass xi'' + 2 zeta w xi' + w^2 xi = -a_casing (seed 004 §29.3.3) */
-        double w = 2 * M_PI * mg->sensor_freq;
+        double om = 2 * M_PI * mg->sensor_freq;
         xdot[si] = x[si + 1];
-        xdot[si + 1] = -2 * mg->sensor_zeta * w * x[si + 1] - w * w * x[si] - acc;
+        xdot[si + 1] = -2 * mg->sensor_zeta * om * x[si + 1] - om * om * x[si] - acc;
       } else {
         d->kin[p].accel = acc;
       }
@@ -165,22 +172,38 @@ int mg_eval(const mgModel* m, mgData* d, double t, const double* x, double* xdot
   const double* q = x;
   const double* qd = x + nd;
   d->t = t;
-  mg_vehicle_motion(&s->vehicle[0], t, &d->s, &d->v, &d->a);
+  mg_guideway_vehicles(m, d, t);
   if (nd) memset(d->Q, 0, (size_t)nd * sizeof(double));
+  /* guideway state: part of x in the monolithic coupling */
+  if (m->st_x >= 0) {
+    d->gY = x + m->st_x;
+    d->gV = x + m->st_x + m->nsd;
+    d->gA = d->st_acc;
+  }
+  mg_guideway_inputs(m, d, m->st_x < 0);
 
   /* gravity and the inertial force of the accelerating vehicle frame */
   double g = s->scenario.gravity;
   for (int b = 0; b < s->nbody; b++) {
     const mgSpecBody* bd = &s->body[b];
-    double sv, vv, av = d->a;
-    if (bd->vehicle != 0) mg_vehicle_motion(&s->vehicle[bd->vehicle], t, &sv, &vv, &av);
-    double f[3] = {-bd->mass * av, 0, -bd->mass * g};
+    double f[3] = {-bd->mass * d->veh_a[bd->vehicle], 0, -bd->mass * g};
     mg_map_addT(m->body_cg[b].P, m->body_cg[b].dof, f, d->Q);
   }
   connection_forces(m, d, q, qd);
   contact_forces(m, d, q, qd);
   int r = magnet_forces(m, d, t, x);
   if (r) return r;
+  /* structure loads and, monolithic, the structure acceleration */
+  if (m->st) {
+    r = mg_guideway_loads(m, d, d->st_f);
+    if (r) return r;
+    if (m->st_x >= 0) {
+      mg_guideway_accel(m, d);
+      memcpy(xdot + m->st_x, d->gV, (size_t)m->nsd * sizeof(double));
+      memcpy(xdot + m->st_x + m->nsd, d->st_acc, (size_t)m->nsd * sizeof(double));
+      mg_guideway_inputs(m, d, 1);
+    }
+  }
 
   /* q'' = M^-1 Q with the Cholesky factor computed at compile time */
   if (nd) {

@@ -11,7 +11,7 @@
 #include "maglev/irregularity.h"
 
 #define TWO_PI 6.283185307179586
-#define IRR_DET_HASH 0x316403a7b80dfbc0ull
+#define IRR_DET_HASH 0x04ca323f0f39a78dull
 
 static uint64_t fnv1a_file(const char* path) {
   FILE* f = fopen(path, "rb");

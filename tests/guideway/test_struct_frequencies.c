@@ -61,7 +61,8 @@ int main(void) {
   sp.span[0].length = Ls;
   sp.element_length = Ls / 40;
   sp.nsec = 1;
-  sp.sec[0] = (mgStructSection){.A = A, .Iy = 5.2, .Iz = Iz, .J = J, .Ip = Ip, .E = E, .G = G, .rho = rho};
+  sp.sec[0] =
+      (mgStructSection){.A = A, .Iy = 5.2, .Iz = Iz, .J = J, .Ip = Ip, .E = E, .G = G, .rho = rho};
   mg_struct_spec_span_supports(&sp);
   rc = mg_struct_compile(&sp, &st, err, sizeof(err));
   if (rc) printf("%s\n", err);
@@ -71,11 +72,14 @@ int main(void) {
   double wl = (M_PI / Ls) * (M_PI / Ls) * sqrt(E * Iz / (rho * A));
   double wv = (M_PI / Ls) * (M_PI / Ls) * sqrt(E * 5.2 / (rho * A));
   double wa = (M_PI / (2 * Ls)) * sqrt(E / rho);  // fixed-free axial bar
-  check_rel("torsion omega1 = (pi/L) sqrt(GJ/(rho Ip))", nth_mode(st, MG_MODE_TORSION, 0), wt, 1e-3);
+  check_rel("torsion omega1 = (pi/L) sqrt(GJ/(rho Ip))", nth_mode(st, MG_MODE_TORSION, 0), wt,
+            1e-3);
   // linear torsion elements, consistent mass: omega_h/omega - 1 = (k h)^2/24 = 1.03e-3 here
   check_rel("torsion omega2 = 2 omega1", nth_mode(st, MG_MODE_TORSION, 1), 2 * wt, 1.5e-3);
-  check_rel("lateral omega1 = (pi/L)^2 sqrt(E Iz/(rho A))", nth_mode(st, MG_MODE_LATERAL, 0), wl, 1e-4);
-  check_rel("vertical omega1 = (pi/L)^2 sqrt(E Iy/(rho A))", nth_mode(st, MG_MODE_VERTICAL, 0), wv, 1e-4);
+  check_rel("lateral omega1 = (pi/L)^2 sqrt(E Iz/(rho A))", nth_mode(st, MG_MODE_LATERAL, 0), wl,
+            1e-4);
+  check_rel("vertical omega1 = (pi/L)^2 sqrt(E Iy/(rho A))", nth_mode(st, MG_MODE_VERTICAL, 0), wv,
+            1e-4);
   check_rel("axial omega1 = (pi/2L) sqrt(E/rho)", nth_mode(st, MG_MODE_AXIAL, 0), wa, 1e-3);
   mg_struct_free(st);
   st = NULL;
@@ -88,7 +92,8 @@ int main(void) {
     mgBandSystem sys;
     mg_struct_system(st, &sys);
     check_true("reduced system is diagonal", sys.kd == 0);
-    check_rel("reduced K[0] = omega1^2", sys.K[0], mg_struct_omega(st, 0, NULL) * mg_struct_omega(st, 0, NULL), 1e-12);
+    check_rel("reduced K[0] = omega1^2", sys.K[0],
+              mg_struct_omega(st, 0, NULL) * mg_struct_omega(st, 0, NULL), 1e-12);
     mg_struct_free(st);
   }
 

@@ -39,7 +39,8 @@ static void shipped(const char* file, double alpha) {
   mgYNode* track = mg_ymap_get(doc->root, "track");
   mgNewmarkOptions o;
   int rc;
-  mgStructure* st = mg_struct_from_yaml(track ? mg_ymap_get(track, "structure") : NULL, &t, &o, &rc, err, sizeof(err));
+  mgStructure* st = mg_struct_from_yaml(track ? mg_ymap_get(track, "structure") : NULL, &t, &o, &rc,
+                                        err, sizeof(err));
   if (!st) printf("%s\n", err);
   check_true("structure compiles", st != NULL);
   if (st) {
@@ -84,7 +85,8 @@ int main(void) {
       "element_length: 5\n"
       "sections:\n"
       "  - {x: 0, A: 9.2, Iy: 12.4, Iz: 60.1, J: 25.3, E: 3.45e10, G: 1.44e10, rho: 2600}\n"
-      "  - {x: 280, A: 9.6, Iy: 13.1, Iz: 61.0, J: 26.0, E: 3.45e10, G: 1.44e10, rho: 2600, mass_extra: 1.2e4}\n"
+      "  - {x: 280, A: 9.6, Iy: 13.1, Iz: 61.0, J: 26.0, E: 3.45e10, G: 1.44e10, rho: 2600, "
+      "mass_extra: 1.2e4}\n"
       "depth_law: {type: parabolic, h_pier: 6.5, h_mid: 3.5, p: 2.2}\n"
       "supports:\n"
       "  - {x: 0, type: roller}\n"
@@ -104,15 +106,19 @@ int main(void) {
   if (!st) printf("%s\n", doc ? err : perr);
   check_true("FE girder from YAML compiles", st != NULL);
   if (st) {
-    check_true("FE girder: 2 lines", mg_struct_nline(st) == 2 && mg_struct_line_find(st, "right") == 1);
+    check_true("FE girder: 2 lines",
+               mg_struct_nline(st) == 2 && mg_struct_line_find(st, "right") == 1);
     check_true("FE girder: output P3", mg_struct_output_find(st, "P3") == 0);
-    printf("  FE girder: %d DOF, f1 = %.4f Hz\n", mg_struct_ndof(st), mg_struct_omega(st, 0, NULL) / (2 * M_PI));
+    printf("  FE girder: %d DOF, f1 = %.4f Hz\n", mg_struct_ndof(st),
+           mg_struct_omega(st, 0, NULL) / (2 * M_PI));
     mg_struct_free(st);
   }
   mg_ydoc_free(doc);
 
-  bad("zero span length", "type: modal_spans\nspans: [25, 0]\nEI: 1e9\nmass: 100\n", "length must be positive");
-  bad("unknown key with suggestion", "type: modal_spans\nspans: [25]\nEI: 1e9\nmas: 100\n", "did you mean 'mass'");
+  bad("zero span length", "type: modal_spans\nspans: [25, 0]\nEI: 1e9\nmass: 100\n",
+      "length must be positive");
+  bad("unknown key with suggestion", "type: modal_spans\nspans: [25]\nEI: 1e9\nmas: 100\n",
+      "did you mean 'mass'");
   bad("mechanism names the DOF",
       "type: fe_girder\nspans: [30]\nelement_length: 3\n"
       "section: {A: 1, Iy: 1, Iz: 1, J: 1, E: 3e10, G: 1e10, rho: 2500}\n"
@@ -140,16 +146,24 @@ int main(void) {
   bad("Newmark outside the stable range",
       "type: modal_spans\nspans: [25]\nEI: 1e9\nmass: 100\nnewmark: {gamma: 0.5, beta: 0.15}\n",
       "not unconditionally stable");
-  bad("undefined parameter", "type: modal_spans\nspans: [Lspan]\nEI: 1e9\nmass: 100\n", "undefined parameter 'Lspan'");
+  bad("undefined parameter", "type: modal_spans\nspans: [Lspan]\nEI: 1e9\nmass: 100\n",
+      "undefined parameter 'Lspan'");
   bad("unknown structure type", "type: modal_span\nspans: [25]\n", "did you mean 'modal_spans'");
-  bad("FE key in a modal structure", "type: modal_spans\nspans: [25]\nEI: 1e9\nmass: 100\nsupports: auto\n", "not a key of a modal_spans");
-  bad("output outside", "type: modal_spans\nspans: [25]\nEI: 1e9\nmass: 100\noutputs: [{name: a, s: 26}]\n", "outside the structure");
+  bad("FE key in a modal structure",
+      "type: modal_spans\nspans: [25]\nEI: 1e9\nmass: 100\nsupports: auto\n",
+      "not a key of a modal_spans");
+  bad("output outside",
+      "type: modal_spans\nspans: [25]\nEI: 1e9\nmass: 100\noutputs: [{name: a, s: 26}]\n",
+      "outside the structure");
   bad("spring support without k",
       "type: fe_girder\nspans: [30]\n"
       "section: {A: 1, Iy: 1, Iz: 1, J: 1, E: 3e10, G: 1e10, rho: 2500}\n"
-      "supports:\n  - {x: 0, type: spring}\n", "spring support needs k");
+      "supports:\n  - {x: 0, type: spring}\n",
+      "spring support needs k");
   // override accepted
-  const char* ov = "type: modal_spans\nspans: [25]\nEI: 1e9\nmass: 100\nnewmark: {gamma: 0.5, beta: 0.15, allow_unstable: true}\n";
+  const char* ov =
+      "type: modal_spans\nspans: [25]\nEI: 1e9\nmass: 100\nnewmark: {gamma: 0.5, beta: 0.15, "
+      "allow_unstable: true}\n";
   doc = mg_ydoc_parse(ov, strlen(ov), "ov.yaml", perr, sizeof(perr));
   mgNewmarkOptions o;
   st = mg_struct_from_yaml(doc->root, NULL, &o, &rc, err, sizeof(err));

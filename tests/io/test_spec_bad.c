@@ -26,16 +26,15 @@ static const Case cases[] = {
      "syntax.yaml:5:1: YAML syntax error: did not find expected ',' or ']' while parsing a flow "
      "sequence"},
     {"typo.yaml", "typo.yaml:6:5: masss: unknown key in body 'frame' (did you mean 'mass'?)"},
-    {"toplevel.yaml", "toplevel.yaml:2:1: bodys: unknown key in model file (did you mean 'bodies'?)"},
+    {"toplevel.yaml",
+     "toplevel.yaml:2:1: bodys: unknown key in model file (did you mean 'bodies'?)"},
     {"bad_mass.yaml", "bad_mass.yaml:4:11: mass: must be > 0 (got -3)"},
     {"missing_mass.yaml", "missing_mass.yaml:3:5: mass: required key missing in body 'frame'"},
     {"bad_inertia.yaml", "bad_inertia.yaml:5:20: inertia: component 2 must be > 0 (got 0)"},
     {"bad_s0.yaml", "bad_s0.yaml:10:9: S0: must be > 0 (got 0)"},
-    {"neg_stiffness.yaml",
-     "neg_stiffness.yaml:9:20: stiffness: component 2 must be >= 0 (got -5)"},
+    {"neg_stiffness.yaml", "neg_stiffness.yaml:9:20: stiffness: component 2 must be >= 0 (got -5)"},
     {"undef_param.yaml", "undef_param.yaml:3:6: k: undefined parameter 'kz' in 'kz*2'"},
-    {"param_cycle.yaml",
-     "param_cycle.yaml:2:6: a: circular parameter definition a -> b -> c -> a"},
+    {"param_cycle.yaml", "param_cycle.yaml:2:6: a: circular parameter definition a -> b -> c -> a"},
     {"bad_ref.yaml", "bad_ref.yaml:9:12: body2: unknown body 'bogy' (did you mean 'bogie'?)"},
     {"bad_model.yaml",
      "bad_model.yaml:6:12: model: unknown magnet model 'single_pol' (did you mean "
@@ -45,7 +44,8 @@ static const Case cases[] = {
     {"umax.yaml", "umax.yaml:14:11: Umax: voltage limit 15 V must exceed |U0| = 20 V"},
     {"no_f0.yaml", "no_f0.yaml:5:5: lev: single_pole magnet needs F0 > 0 (got 0)"},
     {"cant.yaml", "cant.yaml:10:11: cant: must be in (-90, 90) degrees (got 90)"},
-    {"bad_dof.yaml", "bad_dof.yaml:6:14: dof: unknown degree of freedom 'rol' (did you mean 'roll'?)"},
+    {"bad_dof.yaml",
+     "bad_dof.yaml:6:14: dof: unknown degree of freedom 'rol' (did you mean 'roll'?)"},
     {"dup_name.yaml",
      "dup_name.yaml:4:12: name: duplicate body name 'frame' (first at dup_name.yaml:3)"},
     {"repeat0.yaml", "repeat0.yaml:5:21: count: must be a positive integer (got 0)"},
@@ -57,8 +57,7 @@ static const Case cases[] = {
     {"deep0.yaml", "deep8.yaml:1:11: file: includes nested deeper than 8"},
     {"zero_axis.yaml", "zero_axis.yaml:9:11: axis: zero direction vector"},
     {"nonnumeric.yaml", "nonnumeric.yaml:4:11: mass: cannot parse expression '12 kg'"},
-    {"wrong_type.yaml",
-     "wrong_type.yaml:4:11: mass: expected a number or expression, got a list"},
+    {"wrong_type.yaml", "wrong_type.yaml:4:11: mass: expected a number or expression, got a list"},
     {"lateral.yaml",
      "lateral.yaml:10:14: lateral: must be perpendicular to axis (axis . lateral = 0.707107)"},
     {"rigid_key.yaml", "rigid_key.yaml:9:5: stiffness: unknown key in rigid connection 'fix'"},
@@ -69,7 +68,8 @@ static const Case cases[] = {
     {"dup_point.yaml",
      "dup_point.yaml:16:23: point_names: duplicate magnet point name 'p1' (used by magnet 'a')"},
     {"bad_name.yaml",
-     "bad_name.yaml:3:12: name: invalid name 'front bogie' (allowed characters: A-Z a-z 0-9 _ . -)"},
+     "bad_name.yaml:3:12: name: invalid name 'front bogie' (allowed characters: A-Z a-z 0-9 _ . "
+     "-)"},
     {"no_scenario.yaml", "no_scenario.yaml:1:1: scenario: required key missing in model file"},
     {"bad_bool.yaml",
      "bad_bool.yaml:9:14: enabled: expected true, false, yes, no, on, off or a number (got "
@@ -82,6 +82,11 @@ static const Case cases[] = {
      "magnet_key.yaml:11:5: kapa: unknown key in magnet 'lev' (model single_pole) (did you mean "
      "'kappa'?)"},
     {"direction.yaml", "direction.yaml:3:30: direction: must be 1 or -1 (got 2)"},
+    {"inc_missing.yaml", "inc_missing.yaml:3:11: file: cannot open 'nothere.yaml'"},
+    {"bad_vehicle.yaml",
+     "bad_vehicle.yaml:5:47: vehicle: unknown vehicle 'maglev2' (did you mean 'maglev1'?)"},
+    {"speed_both.yaml", "speed_both.yaml:3:18: v_kmh: give either v or v_kmh, not both"},
+    {"index_e.yaml", "index_e.yaml:4:31: index: 'e' is a predefined constant"},
     {"missing.yaml", "missing.yaml: cannot open file"},
 };
 

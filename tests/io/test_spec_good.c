@@ -73,11 +73,11 @@ static int compare(const mgSpec* a, const mgSpec* b) {
                x->length == y->length && x->lateral_shift == y->lateral_shift &&
                x->cant == y->cant && x->line == y->line && x->accel == y->accel &&
                x->sensor_mass == y->sensor_mass && x->sensor_freq == y->sensor_freq &&
-               x->sensor_zeta == y->sensor_zeta &&
-               same_d(x->param, y->param, x->type->nparam);
+               x->sensor_zeta == y->sensor_zeta && same_d(x->param, y->param, x->type->nparam);
     if (same && x->npoint == y->npoint) {
       same = same_d(x->point, y->point, 3 * x->npoint);
-      for (int j = 0; j < x->npoint; j++) same = same && !strcmp(x->point_name[j], y->point_name[j]);
+      for (int j = 0; j < x->npoint; j++)
+        same = same && !strcmp(x->point_name[j], y->point_name[j]);
     }
     diff(w, same);
   }
@@ -86,8 +86,7 @@ static int compare(const mgSpec* a, const mgSpec* b) {
     snprintf(w, sizeof(w), "contact %d (%s)", i, x->name);
     int same = !strcmp(x->name, y->name) && x->body == y->body && x->npoint == y->npoint &&
                same_d(x->normal, y->normal, 3) && x->gap == y->gap && x->k == y->k &&
-               x->c == y->c && x->mu == y->mu && x->v_slip == y->v_slip &&
-               x->enabled == y->enabled;
+               x->c == y->c && x->mu == y->mu && x->v_slip == y->v_slip && x->enabled == y->enabled;
     diff(w, same && same_d(x->point, y->point, 3 * x->npoint));
   }
   for (int i = 0; i < a->nvehicle; i++) {
@@ -106,8 +105,8 @@ static int compare(const mgSpec* a, const mgSpec* b) {
                      a->track.line[i].z == b->track.line[i].z);
   const mgSpecScenario *p = &a->scenario, *q = &b->scenario;
   diff("scenario", p->duration == q->duration && p->rate == q->rate && p->gravity == q->gravity &&
-                       p->stop_kinetic == q->stop_kinetic &&
-                       p->stop_min_time == q->stop_min_time && p->nchannel == q->nchannel);
+                       p->stop_kinetic == q->stop_kinetic && p->stop_min_time == q->stop_min_time &&
+                       p->nchannel == q->nchannel);
   for (int i = 0; i < p->nchannel && i < q->nchannel; i++)
     diff("scenario.output", !strcmp(p->channel[i], q->channel[i]));
   const mgSpecSolver *u = &a->solver, *v = &b->solver;
@@ -157,8 +156,8 @@ static void test_train(void) {
   check_rel("b3.m21 kappa", g->param[ik], 2.15e-4, 0);
   check_true("b3.m21 U0 automatic (NAN)", isnan(g->param[iu]));
   check_rel("b3.m21 Umax", g->param[ix], 400, 0);
-  check_true("b3.m21 kappa location (bogie.yaml line 22)", g->param_loc[ik].line == 22 &&
-                                                      strstr(g->param_loc[ik].file, "bogie.yaml"));
+  check_true("b3.m21 kappa location (bogie.yaml line 22)",
+             g->param_loc[ik].line == 22 && strstr(g->param_loc[ik].file, "bogie.yaml"));
   check_true("b3.m21 default axis +z", g->axis[2] == 1 && g->axis[0] == 0 && g->axis[1] == 0);
   check_true("b3.m21 default lateral +y", g->lateral[1] == 1);
   check_true("sensor defaults (seed 004 §29.3.3)",
@@ -185,8 +184,8 @@ static void test_train(void) {
                                           s->conn[10].body2 == 0);
   /* car dof and initial state */
   const mgSpecBody* b = &s->body[car];
-  check_true("car dof z, roll, pitch", !b->free[0] && !b->free[1] && b->free[2] && b->free[3] &&
-                                           b->free[4] && !b->free[5]);
+  check_true("car dof z, roll, pitch",
+             !b->free[0] && !b->free[1] && b->free[2] && b->free[3] && b->free[4] && !b->free[5]);
   check_rel("car initial z", b->q0[2], 0.002, 0);
   /* contacts from 0 */
   check_str("contact 0 name (from: 0)", s->contact[0].name, "skid0");
@@ -230,8 +229,8 @@ static void test_set(void) {
   check_rel("--set nb=5: pitch_b", param(s, "pitch_b"), 24.75 / 5, 1e-15);
   check_rel("--set expression m_car = 2000 L_car", param(s, "m_car"), 2000 * 24.75, 1e-15);
   check_rel("car mass follows --set", s->body[5].mass, 49500, 1e-15);
-  check_rel("k_sec follows --set", param(s, "k_sec"),
-            49500 / (2.0 * 5) * pow(2 * M_PI * 1.2, 2), 1e-14);
+  check_rel("k_sec follows --set", param(s, "k_sec"), 49500 / (2.0 * 5) * pow(2 * M_PI * 1.2, 2),
+            1e-14);
   check_rel("b5.frame x", s->body[4].pos[0], 4.5 * 24.75 / 5 - 24.75 / 2, 1e-15);
   mg_spec_free(s);
 }
@@ -249,8 +248,8 @@ static void test_nested(void) {
   check_rel("L.Q.base z", s->body[qb].pos[2], 3, 0);
   check_rel("base x (no offset)", s->body[base].pos[0], 0.5, 0);
   check_rel("include parameters w = a*3", s->body[arm].mass, 6, 0);
-  check_true("L.arm dof x y z", s->body[arm].free[0] && s->body[arm].free[2] &&
-                                    !s->body[arm].free[3]);
+  check_true("L.arm dof x y z",
+             s->body[arm].free[0] && s->body[arm].free[2] && !s->body[arm].free[3]);
   check_true("p1 dof none", !memchr(s->body[p1].free, 1, 6));
   check_rel("p3 mass q*1.5", s->body[p1 + 2].mass, 4.5, 0);
   const mgSpecConnection* c = &s->conn[0];
@@ -294,21 +293,21 @@ static void test_vehicles(void) {
   check_true("profile from scenario.speed", v->speed_mode == MG_SPEED_PROFILE && v->nprofile == 3);
   check_rel("profile v[1] = v1", v->profile_v[1], 27.5, 0);
   check_rel("profile t[2]", v->profile_t[2], 4, 0);
-  check_true("train2 copies the profile", s->vehicle[1].nprofile == 3 &&
-                                              s->vehicle[1].profile_v != v->profile_v);
+  check_true("train2 copies the profile",
+             s->vehicle[1].nprofile == 3 && s->vehicle[1].profile_v != v->profile_v);
   const mgSpecVehicle* b = &s->vehicle[2];
   check_true("back: line down, direction -1", b->line == 1 && b->direction == -1);
   check_true("speed: number = constant", b->speed_mode == MG_SPEED_CONSTANT && b->speed == 33.3);
   check_rel("back x0", b->x0, 150, 0);
-  check_true("body a on vehicle back, b on the first", s->body[0].vehicle == 2 &&
-                                                           s->body[1].vehicle == 0);
+  check_true("body a on vehicle back, b on the first",
+             s->body[0].vehicle == 2 && s->body[1].vehicle == 0);
   check_rel("gravity", s->scenario.gravity, 9.80665, 0);
   check_rel("stop_kinetic_energy", s->scenario.stop_kinetic, 1.5, 0);
   check_rel("stop_min_time", s->scenario.stop_min_time, 0.5, 0);
-  check_true("output: single pattern", s->scenario.nchannel == 1 &&
-                                           !strcmp(s->scenario.channel[0], "*"));
-  check_true("solver adams/band", s->solver.method == MG_METHOD_ADAMS &&
-                                      s->solver.linsol == MG_LINSOL_BAND);
+  check_true("output: single pattern",
+             s->scenario.nchannel == 1 && !strcmp(s->scenario.channel[0], "*"));
+  check_true("solver adams/band",
+             s->solver.method == MG_METHOD_ADAMS && s->solver.linsol == MG_LINSOL_BAND);
   check_rel("max_step", s->solver.max_step, 1e-3, 0);
   check_rel("init_step", s->solver.init_step, 1e-5, 0);
   check_true("max_steps default", s->solver.max_steps == 100000);

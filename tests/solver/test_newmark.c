@@ -125,11 +125,13 @@ int main(void) {
   check_true("linear acceleration accepted with override", rc == MG_OK);
   mg_newmark_free(nm);
   o = (mgNewmarkOptions){0.4, 0.3, 0};
-  check_true("gamma < 1/2 rejected", mg_newmark_check_options(&o, err, sizeof(err)) == MG_ERR_INPUT);
+  check_true("gamma < 1/2 rejected",
+             mg_newmark_check_options(&o, err, sizeof(err)) == MG_ERR_INPUT);
   o = (mgNewmarkOptions){0.6, 0.3025, 0};
   check_true("gamma = 0.6, beta = 0.3025 (boundary) accepted",
              mg_newmark_check_options(&o, err, sizeof(err)) == MG_OK);
-  check_true("dt <= 0 rejected", mg_newmark_create(&sys, 0.0, NULL, &nm, err, sizeof(err)) == MG_ERR_INPUT);
+  check_true("dt <= 0 rejected",
+             mg_newmark_create(&sys, 0.0, NULL, &nm, err, sizeof(err)) == MG_ERR_INPUT);
   rc = mg_newmark_create(&sys, 1e-3, NULL, &nm, err, sizeof(err));
   mg_newmark_predict(nm, NULL, NULL);
   mg_newmark_commit(nm);

@@ -1,0 +1,17 @@
+/* YAML loader of the track macro profile (docs/track-format.md), for the
+ * model loader's `track: geometry:` section and for mg_geom_load(). */
+#ifndef MAGLEV_GUIDEWAY_GEOMETRY_YAML_H
+#define MAGLEV_GUIDEWAY_GEOMETRY_YAML_H
+
+#include <stddef.h>
+
+#include "io/expr.h"
+#include "io/ynode.h"
+#include "maglev/track_geometry.h"
+
+/* Parse and compile a geometry map (keys start, horizontal, vertical,
+ * superelevation). params may be NULL. Returns NULL with
+ * `file:line:column: key: message` in err. */
+mgGeometry* mg_geom_parse(mgYNode* map, const mgParamTable* params, char* err, size_t errsz);
+
+#endif

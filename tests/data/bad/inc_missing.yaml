@@ -1,0 +1,4 @@
+scenario: {duration: 1}
+include:
+  - file: nothere.yaml
+    prefix: a.

@@ -1,0 +1,3 @@
+scenario:
+  duration: 1
+  speed: {v: 10, v_kmh: 36}

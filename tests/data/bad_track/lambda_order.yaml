@@ -1,0 +1,3 @@
+model: fryba_vertical
+lambda_min: 100
+lambda_max: 1

@@ -1,0 +1,2 @@
+model: table
+parameters: {file: negative_psd.csv}

@@ -1,0 +1,2 @@
+model: fryba_vertical
+lamda_min: 1
