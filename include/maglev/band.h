@@ -34,9 +34,10 @@ double mgu_band_get(int kd, int ldab, const double* ab, int i, int j);
 void mgu_band_add(int kd, int ldab, double* ab, int i, int j, double v);
 
 /* Solve A x = b in place with the upper band Cholesky factor U of A
- * (A = U^T U, as returned by LAPACKE_dpbtrf with 'U'). Equivalent to
- * dpbtrs for one right-hand side, without its per-call overhead. */
-void mgu_band_cholsolve(int n, int kd, int ldab, const double* u, double* b);
+ * (A = U^T U, as returned by LAPACKE_dpbtrf with 'U'). dinv (n) holds the
+ * reciprocals 1/U(j,j), or NULL to divide. Equivalent to dpbtrs for one
+ * right-hand side, without its per-call overhead. */
+void mgu_band_cholsolve(int n, int kd, int ldab, const double* u, const double* dinv, double* b);
 
 #ifdef __cplusplus
 }

@@ -20,6 +20,16 @@ typedef struct mgSimStats {
   double last_step;       /* s */
   double t_end;           /* s, time reached */
   long samples;           /* output rows written */
+  /* partitioned coupling (seed 000 §4) */
+  long cpl_steps;         /* coupling time steps */
+  long cpl_iters;         /* iterations in all steps */
+  int cpl_iters_max;      /* most iterations in one step */
+  double cpl_res_max;     /* m, largest converged residual */
+  long cpl_nonconv;       /* steps that did not converge (warned) */
+  double cpl_t_vehicle;   /* s, wall time in the vehicle integration */
+  double cpl_t_structure; /* s, wall time in the structure solution */
+  int cpl_pim_blocks;     /* PIM: independent vehicle blocks, distinct exponentials */
+  int cpl_pim_distinct;
 } mgSimStats;
 
 /* Run options (mg_sim_options_default gives the model's scenario values). */

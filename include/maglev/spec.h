@@ -123,7 +123,8 @@ typedef struct mgSpecVehicle {
   mgSrcLoc loc;
 } mgSpecVehicle;
 
-typedef enum mgtTrackType { MG_TRACK_RIGID = 0 } mgtTrackType;
+/* rigid: no structure; flexible: track.structure is set */
+typedef enum mgtTrackType { MG_TRACK_RIGID = 0, MG_TRACK_FLEXIBLE = 1 } mgtTrackType;
 
 struct mgIrrRailSpec;
 struct mgStructSpec;

@@ -60,8 +60,8 @@ parameters:
   # Started from the 1-DOF proposal ka = 240, kv = 1.02e4, kd = 1.98e5,
   # L1 = 280, L2 = 4e4 (mass G0/g per magnet); see the notes there.
   ka: 240                # V s^2/m, acceleration gain
-  kv: 1.02e4             # V s/m, gap-rate gain
-  kd: 1.98e5             # V/m, gap gain
+  kv: 1.3e4              # V s/m, gap-rate gain (1-DOF proposal: 1.02e4)
+  kd: 1.6e5              # V/m, gap gain (1-DOF proposal: 1.98e5)
   L1: 280                # 1/s, observer gain (gap)
   L2: 4.0e4              # 1/s^2, observer gain (gap rate)
   guide: 1               # 1: lateral guide force -ke*dy at every magnet
@@ -100,36 +100,58 @@ bodies:
     dof: [y, z, roll, pitch, yaw]
 
 connections:
-  # Secondary suspension: one air spring at each end of each bogie (20),
-  # each under a sliding table. Fixed sliding tables (x, y, z: the 8
-  # longitudinal, 8 lateral and 8 of the 20 vertical spring-dampers): the
-  # inner end (towards the car centre) of modules 1, 2, 4, 5, both sides.
-  # Index f = 1..4 -> module j = f + floor(f/3) = 1, 2, 4, 5; the module's
-  # sign towards the car front is 1 - 2 floor(f/3).
-  - name: "fixed{f + floor(f/3)}_{s}"
-    repeat: [{count: 4, index: f}, {count: 2, index: s}]
-    body1: "bogie{f + floor(f/3)}_{s}"
+  # Secondary suspension: one air spring at each end n (1 front, 2 rear) of
+  # each bogie (20), each under a sliding table; table{j}_{s}_{n} at
+  # x = (3 - j) p_mod + (3 - 2n) a_as. Fixed sliding tables (x, y, z: the 8
+  # longitudinal, 8 lateral and 8 of the 20 vertical spring-dampers):
+  # diagonal pairs (left front, right rear) on modules 1, 3, 5, and one table
+  # on modules 2 (left rear) and 4 (right front). The layout is symmetric
+  # under a half turn about the vertical axis (a bidirectional car), and
+  # every module has a lateral damper to the cabin at two different points
+  # or on one bogie only, so that no bogie lateral/yaw mode has a node at
+  # its lateral support (see docs/assumptions.md; a same-end layout leaves
+  # undamped "pivot" modes, and 8 tables cannot serve all 10 bogies).
+  - name: "fixed{2*o - 1}_{s}_{s}"
+    repeat: [{count: 3, index: o}, {count: 2, index: s}]
+    body1: "bogie{2*o - 1}_{s}"
     body2: cabin
-    point: [(3 - f - floor(f/3))*p_mod - (1 - 2*floor(f/3))*a_as, (3 - 2*s)*b_rail, z_as]
+    point: [(4 - 2*o)*p_mod + (3 - 2*s)*a_as, (3 - 2*s)*b_rail, z_as]
     stiffness: [k_cx, k_cz, k_cy]
     damping: [c_cx, c_cz, c_cy]
     preload: [0, 0, m_c*g/20]
-  # Lateral sliding tables (z only: 12 of the 20 vertical spring-dampers):
-  # the outer end of modules 1, 2, 4, 5 ...
-  - name: "slide{f + floor(f/3)}_{s}"
-    repeat: [{count: 4, index: f}, {count: 2, index: s}]
-    body1: "bogie{f + floor(f/3)}_{s}"
+  - name: "fixed{2*t}_{t}_{3 - t}"
+    repeat: {count: 2, index: t}
+    body1: "bogie{2*t}_{t}"
     body2: cabin
-    point: [(3 - f - floor(f/3))*p_mod + (1 - 2*floor(f/3))*a_as, (3 - 2*s)*b_rail, z_as]
+    point: [(3 - 2*t)*p_mod + (2*t - 3)*a_as, (3 - 2*t)*b_rail, z_as]
+    stiffness: [k_cx, k_cz, k_cy]
+    damping: [c_cx, c_cz, c_cy]
+    preload: [0, 0, m_c*g/20]
+  # Lateral sliding tables (z only: the other 12 vertical spring-dampers):
+  # the other diagonal of modules 1, 3, 5 ...
+  - name: "slide{2*o - 1}_{s}_{3 - s}"
+    repeat: [{count: 3, index: o}, {count: 2, index: s}]
+    body1: "bogie{2*o - 1}_{s}"
+    body2: cabin
+    point: [(4 - 2*o)*p_mod - (3 - 2*s)*a_as, (3 - 2*s)*b_rail, z_as]
     stiffness: [0, 0, k_cy]
     damping: [0, 0, c_cy]
     preload: [0, 0, m_c*g/20]
-  # ... and both ends of the middle module 3 (n = 1 front, 2 rear).
-  - name: "slide3_{s}_{n}"
-    repeat: [{count: 2, index: s}, {count: 2, index: n}]
-    body1: "bogie3_{s}"
+  # ... the other end of the bogie with the fixed table on modules 2 and 4 ...
+  - name: "slide{2*t}_{t}_{t}"
+    repeat: {count: 2, index: t}
+    body1: "bogie{2*t}_{t}"
     body2: cabin
-    point: [(3 - 2*n)*a_as, (3 - 2*s)*b_rail, z_as]
+    point: [(3 - 2*t)*p_mod + (3 - 2*t)*a_as, (3 - 2*t)*b_rail, z_as]
+    stiffness: [0, 0, k_cy]
+    damping: [0, 0, c_cy]
+    preload: [0, 0, m_c*g/20]
+  # ... and both ends of the other bogie of modules 2 and 4.
+  - name: "slide{2*t}_{3 - t}_{n}"
+    repeat: [{count: 2, index: t}, {count: 2, index: n}]
+    body1: "bogie{2*t}_{3 - t}"
+    body2: cabin
+    point: [(3 - 2*t)*p_mod + (3 - 2*n)*a_as, (2*t - 3)*b_rail, z_as]
     stiffness: [0, 0, k_cy]
     damping: [0, 0, c_cy]
     preload: [0, 0, m_c*g/20]
@@ -178,4 +200,4 @@ scenario:
 solver:
   method: bdf
   rtol: 1e-7
-  atol: 1e-10
+  atol: 1e-9               # 1e-10 lets round-off noise at the exact equilibrium stall the Newton iteration (50x slower)

@@ -219,5 +219,5 @@ void mg_guideway_accel(const mgModel* m, mgData* d) {
   memcpy(a, d->st_f, (size_t)sys.n * sizeof(double));
   mgu_band_symv(sys.n, sys.kd, sys.ldab, sys.C, -1.0, d->gV, 1.0, a);
   mgu_band_symv(sys.n, sys.kd, sys.ldab, sys.K, -1.0, d->gY, 1.0, a);
-  mgu_band_cholsolve(sys.n, sys.kd, sys.ldab, m->st_mchol, a);
+  mgu_band_cholsolve(sys.n, sys.kd, sys.ldab, m->st_mchol, NULL, a);
 }

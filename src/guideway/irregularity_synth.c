@@ -126,6 +126,10 @@ static int alloc_harmonics(mgIrregularity* r, int nh) {
 /* Harmonic kernel: tab += sum_k a_k cos(W_k x + th_k) and its derivatives,
  * seed 000 eq. (52). Per block of nodes, each harmonic starts from one
  * sin/cos and advances by exact rotations on LANES interleaved chains. */
+#if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__) && defined(__linux__)
+/* AVX2 clone where available (no FMA contraction in ISO C mode: same bytes) */
+__attribute__((target_clones("avx2", "default")))
+#endif
 static void harmonic_tabulate(mgIrregularity* r) {
   int nh = r->nh, n = r->n;
   double vb[BLOCK], d1b[BLOCK], d2b[BLOCK];

@@ -3,7 +3,9 @@
 #include <string.h>
 
 #include "io/spec_internal.h"
+#include "maglev/irregularity.h"
 #include "maglev/spec.h"
+#include "maglev/structure.h"
 
 const char* mg_load_arena_str(mgSpec* spec, const char* s) {
   mgSpecArena* a = spec->arena;
@@ -49,7 +51,13 @@ void mg_spec_free(mgSpec* spec) {
     free(spec->vehicle[i].profile_v);
   }
   free(spec->vehicle);
+  for (int i = 0; spec->track.line && i < spec->track.nline; i++)
+    if (spec->track.line[i].irr) {
+      mg_irr_rails_spec_free(spec->track.line[i].irr);
+      free(spec->track.line[i].irr);
+    }
   free(spec->track.line);
+  free(spec->track.structure); /* an mgStructSpec owns no memory */
   for (int i = 0; i < spec->scenario.nchannel; i++) free(spec->scenario.channel[i]);
   free(spec->scenario.channel);
   mgSpecArena* a = spec->arena;

@@ -144,8 +144,8 @@ int mg_load_contact(mgLoad* L, mgYNode* elem, int index);    /* spec_load_elemen
 int mg_load_magnet(mgLoad* L, mgYNode* elem, int index);     /* spec_load_magnets.c */
 int mg_load_include(mgLoad* L, mgYNode* elem, int index);    /* spec_load.c */
 
-/* ---- spec_load_scene.c (main file only) */
-int mg_load_track(mgLoad* L, mgYNode* node);
+/* ---- spec_load_track.c, spec_load_scene.c (main file only) */
+int mg_load_track(mgLoad* L, mgYNode* node); /* node NULL: defaults */
 int mg_load_scenario(mgLoad* L, mgYNode* node, mgSpecVehicle* defveh);
 int mg_load_vehicle(mgLoad* L, mgYNode* elem, int index); /* one `vehicles:` element */
 int mg_load_solver(mgLoad* L, mgYNode* node);

@@ -15,10 +15,11 @@
 static const char* const mag_keys[] = {"name",        "model",  "body",          "point", "points",
                                        "point_names", "axis",   "lateral",       "cant",  "S0",
                                        "F0",          "length", "lateral_shift", "line",  "enabled",
-                                       "accel",       "sensor", "repeat",        NULL};
+                                       "rail",        "accel",  "sensor",        "repeat", NULL};
 #define NMAGKEYS ((int)(sizeof(mag_keys) / sizeof(mag_keys[0])) - 1)
 
 static const char* const accel_names[] = {"ideal", "sensor", NULL};
+static const char* const rail_names[] = {"auto", "left", "right", NULL}; /* mgtRail order */
 static const char* const sensor_keys[] = {"mass", "frequency", "damping", NULL};
 
 /* sensor defaults: seed 004 §29.3.3, Figure 29.11 (ms, fs, beta) */
@@ -235,7 +236,9 @@ int mg_load_magnet(mgLoad* L, mgYNode* m, int index) {
       mg_load_num(L, m, "F0", 0, 0, ctx, &g->F0) ||
       mg_load_num(L, m, "length", 0, MG_LD_NONNEG, ctx, &g->length) ||
       mg_load_num(L, m, "lateral_shift", 0, 0, ctx, &g->lateral_shift) ||
-      mg_load_line_ref(L, m, "line", &g->line) || mg_load_bool(L, m, "enabled", 1, &g->enabled) ||
+      mg_load_line_ref(L, m, "line", &g->line) ||
+      mg_load_enum(L, m, "rail", rail_names, MG_RAIL_AUTO, &g->rail) ||
+      mg_load_bool(L, m, "enabled", 1, &g->enabled) ||
       mg_load_enum(L, m, "accel", accel_names, MG_ACCEL_IDEAL, &g->accel) ||
       load_sensor(L, m, ctx, g) || load_model_params(L, m, ctx, g))
     return -1;

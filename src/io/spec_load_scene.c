@@ -1,80 +1,10 @@
-/* Main-file sections: `track:`, `scenario:`, `vehicles:` (with `speed:`)
- * and `solver:`. */
+/* Main-file sections `scenario:`, `vehicles:` (with `speed:`) and
+ * `solver:` (`track:` is in spec_load_track.c). */
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
 #include "io/spec_internal.h"
-
-/* ---- track: one handler per key; adding a key is adding one entry */
-
-static const char* const track_types[] = {"rigid", NULL};
-static const char* const line_keys[] = {"name", "y", "z", NULL};
-
-static int track_type(mgLoad* L, mgYNode* map) {
-  return mg_load_enum(L, map, "type", track_types, MG_TRACK_RIGID, &L->spec->track.type);
-}
-
-static int track_lines(mgLoad* L, mgYNode* map) {
-  mgYNode* nd = mg_ymap_get(map, "lines");
-  if (!nd) return 0;
-  mgSpecTrack* tr = &L->spec->track;
-  if (mg_load_want_seq(L, nd, "lines")) return -1;
-  if (nd->n < 1) return mg_yerr(nd, "lines", L->err, MG_LOAD_ERRSZ, "needs at least one line");
-  mgSpecLine* l = calloc((size_t)nd->n, sizeof(*l));
-  if (!l) return mg_yerr(nd, "lines", L->err, MG_LOAD_ERRSZ, "out of memory");
-  free(tr->line);
-  tr->line = l;
-  tr->nline = 0;
-  for (int i = 0; i < nd->n; i++) {
-    mgYNode* m = nd->item[i];
-    char ctx[128];
-    mg_load_context(ctx, sizeof(ctx), "line", NULL, i);
-    if (mg_load_want_map(L, m, "lines") || mg_load_keys(L, m, line_keys, ctx) ||
-        mg_load_name(L, m, "name", 0, ctx, l[i].name))
-      return -1;
-    for (int j = 0; j < i; j++)
-      if (strcmp(l[j].name, l[i].name) == 0)
-        return mg_yerr(mg_ymap_get(m, "name"), "name", L->err, MG_LOAD_ERRSZ,
-                       "duplicate line name '%s'", l[i].name);
-    mg_load_context(ctx, sizeof(ctx), "line", l[i].name, i);
-    if (mg_load_num(L, m, "y", 0, 0, ctx, &l[i].y) || mg_load_num(L, m, "z", 0, 0, ctx, &l[i].z))
-      return -1;
-    l[i].loc = mg_load_loc(L, m);
-    tr->nline++;
-  }
-  return 0;
-}
-
-typedef int (*mgTrackKeyFn)(mgLoad* L, mgYNode* map);
-static const struct {
-  const char* key;
-  mgTrackKeyFn fn;
-} track_handlers[] = {
-    {"type", track_type},
-    {"lines", track_lines},
-};
-#define NTRACK ((int)(sizeof(track_handlers) / sizeof(track_handlers[0])))
-
-int mg_load_track(mgLoad* L, mgYNode* node) {
-  mgSpecTrack* tr = &L->spec->track;
-  tr->type = MG_TRACK_RIGID;
-  tr->line = calloc(1, sizeof(*tr->line));
-  if (!tr->line) return mg_yerr(node, "track", L->err, MG_LOAD_ERRSZ, "out of memory");
-  tr->nline = 1;
-  snprintf(tr->line[0].name, MG_NAME_MAX, "main");
-  tr->line[0].loc = mg_load_loc(L, node);
-  tr->loc = tr->line[0].loc;
-  if (!node) return 0;
-  if (mg_load_want_map(L, node, "track")) return -1;
-  const char* allowed[NTRACK + 1];
-  for (int i = 0; i < NTRACK; i++) allowed[i] = track_handlers[i].key;
-  allowed[NTRACK] = NULL;
-  if (mg_load_keys(L, node, allowed, "track")) return -1;
-  for (int i = 0; i < NTRACK; i++)
-    if (track_handlers[i].fn(L, node)) return -1;
-  return 0;
-}
 
 /* ---- speed */
 
@@ -241,10 +171,22 @@ int mg_load_vehicle(mgLoad* L, mgYNode* m, int index) {
 
 /* ---- solver */
 
-static const char* const solver_keys[] = {"method",   "linear_solver", "rtol",      "atol",
-                                          "max_step", "init_step",     "max_steps", NULL};
+static const char* const solver_keys[] = {
+    "method",   "linear_solver",      "rtol", "atol",         "max_step",       "init_step",
+    "max_steps", "coupling",          "vehicle_integrator",   "dt",             "coupling_tol",
+    "coupling_maxit", "relaxation",   "omega",                "on_noconverge",  NULL};
 static const char* const methods[] = {"bdf", "adams", NULL};
 static const char* const linsols[] = {"dense", "band", NULL};
+static const char* const couplings[] = {"monolithic", "partitioned", NULL};
+static const char* const vehints[] = {"cvode", "pim", NULL};
+static const char* const relaxations[] = {"none", "fixed", "aitken", NULL};
+static const char* const noconverge[] = {"stop", "warn", NULL};
+
+/* defaults (also without a `solver:` section) */
+#define SOLVER_DT 1e-3           /* s, partitioned time step */
+#define SOLVER_COUPLING_TOL 1e-8 /* m */
+#define SOLVER_COUPLING_MAXIT 20
+#define SOLVER_OMEGA 1.0
 
 int mg_load_solver(mgLoad* L, mgYNode* node) {
   mgSpecSolver* so = &L->spec->solver;
@@ -255,9 +197,17 @@ int mg_load_solver(mgLoad* L, mgYNode* node) {
   so->max_step = 0;
   so->init_step = 0;
   so->max_steps = 100000;
+  so->coupling = MG_COUPLING_MONOLITHIC;
+  so->vehicle_integrator = MG_VEHINT_CVODE;
+  so->dt = SOLVER_DT;
+  so->coupling_tol = SOLVER_COUPLING_TOL;
+  so->coupling_maxit = SOLVER_COUPLING_MAXIT;
+  so->relaxation = MG_RELAX_AITKEN;
+  so->omega = SOLVER_OMEGA;
+  so->coupling_warn = 0;
   so->loc = mg_load_loc(L, node);
   if (!node) return 0;
-  double ms;
+  double ms, mi;
   if (mg_load_want_map(L, node, "solver") || mg_load_keys(L, node, solver_keys, "solver") ||
       mg_load_enum(L, node, "method", methods, MG_METHOD_BDF, &so->method) ||
       mg_load_enum(L, node, "linear_solver", linsols, MG_LINSOL_DENSE, &so->linsol) ||
@@ -268,5 +218,22 @@ int mg_load_solver(mgLoad* L, mgYNode* node) {
       mg_load_num(L, node, "max_steps", 100000, MG_LD_POSITIVE | MG_LD_INTEGER, "solver", &ms))
     return -1;
   so->max_steps = (long)ms;
+  /* vehicle-guideway coupling */
+  if (mg_load_enum(L, node, "coupling", couplings, MG_COUPLING_MONOLITHIC, &so->coupling) ||
+      mg_load_enum(L, node, "vehicle_integrator", vehints, MG_VEHINT_CVODE,
+                   &so->vehicle_integrator) ||
+      mg_load_num(L, node, "dt", SOLVER_DT, MG_LD_POSITIVE, "solver", &so->dt) ||
+      mg_load_num(L, node, "coupling_tol", SOLVER_COUPLING_TOL, MG_LD_POSITIVE, "solver",
+                  &so->coupling_tol) ||
+      mg_load_num(L, node, "coupling_maxit", SOLVER_COUPLING_MAXIT,
+                  MG_LD_POSITIVE | MG_LD_INTEGER, "solver", &mi) ||
+      mg_load_enum(L, node, "relaxation", relaxations, MG_RELAX_AITKEN, &so->relaxation) ||
+      mg_load_num(L, node, "omega", SOLVER_OMEGA, 0, "solver", &so->omega) ||
+      mg_load_enum(L, node, "on_noconverge", noconverge, 0, &so->coupling_warn))
+    return -1;
+  so->coupling_maxit = (int)mi;
+  if (!(so->omega > 0 && so->omega <= 1))
+    return mg_yerr(mg_ymap_get(node, "omega"), "omega", L->err, MG_LOAD_ERRSZ,
+                   "must be in (0, 1] (got %g)", so->omega);
   return 0;
 }

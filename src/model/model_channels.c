@@ -1,10 +1,13 @@
 /* Output channels of a compiled model (names "element.quantity" with SI units). */
 #include <fnmatch.h>
+#include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
 #include "maglev/model.h"
+#include "maglev/irregularity.h"
+#include "maglev/structure.h"
 #include "model/model_internal.h"
 
 typedef struct {
@@ -49,6 +52,22 @@ int mg_model_channels(mgModel* m, char* err, size_t errsz) {
   r |= add(&l, "vehicle.s", "m", MG_CH_TIME_S, 0);
   r |= add(&l, "vehicle.v", "m/s", MG_CH_VEH_V, 0);
   r |= add(&l, "energy.kinetic", "J", MG_CH_KINETIC, 0);
+  if (s->nvehicle > 1)
+    for (int v = 0; v < s->nvehicle; v++) {
+      snprintf(nm, sizeof(nm), "%s.s", s->vehicle[v].name);
+      r |= add(&l, nm, "m", MG_CH_VEH_S, v);
+    }
+  /* structure output points, in track axes (z up, y left) */
+  if (m->st) {
+    static const char* const comp[6] = {"z", "y", "vz", "vy", "az", "ay"};
+    static const char* const cu[6] = {"m", "m", "m/s", "m/s", "m/s^2", "m/s^2"};
+    const char* sn = s->track.structure->name[0] ? s->track.structure->name : "structure";
+    for (int k = 0; k < mg_struct_nout(m->st); k++)
+      for (int c = 0; c < 6; c++) {
+        snprintf(nm, sizeof(nm), "%s.%s.%s", sn, mg_struct_output_name(m->st, k), comp[c]);
+        r |= add(&l, nm, cu[c], MG_CH_ST_OUT, 6 * k + c);
+      }
+  }
   for (int b = 0; b < s->nbody; b++)
     for (int kind = 0; kind < 3; kind++)
       for (int a = 0; a < 6; a++) {
@@ -70,6 +89,16 @@ int mg_model_channels(mgModel* m, char* err, size_t errsz) {
       if (mg->type->has_lateral) {
         snprintf(nm, sizeof(nm), "%s.lateral_force", pn);
         r |= add(&l, nm, "N", MG_CH_MAG_LATFORCE, p);
+      }
+      if (m->irr[mg->line].level[m->pt_lev[p]] || m->irr[mg->line].level[m->pt_gui[p]]) {
+        snprintf(nm, sizeof(nm), "%s.irr", pn);
+        r |= add(&l, nm, "m", MG_CH_MAG_IRR, p);
+        snprintf(nm, sizeof(nm), "%s.dirr", pn);
+        r |= add(&l, nm, "-", MG_CH_MAG_DIRR, p);
+      }
+      if (m->st && m->line_st[mg->line] >= 0) {
+        snprintf(nm, sizeof(nm), "%s.beam", pn);
+        r |= add(&l, nm, "m", MG_CH_MAG_BEAM, p);
       }
       if (mg->type->uses_accel) {
         snprintf(nm, sizeof(nm), "%s.accel", pn);
@@ -126,6 +155,16 @@ double mg_channel_value(const mgModel* m, const mgData* d, int k) {
     case MG_CH_CONTACT_N: return d->contact_N[c->index];
     case MG_CH_CONN_F: return d->conn_f[c->index];
     case MG_CH_CONN_D: return d->conn_d[c->index];
+    case MG_CH_MAG_IRR: return d->pt_irr[c->index];
+    case MG_CH_MAG_DIRR: return d->pt_dirr[c->index];
+    case MG_CH_MAG_BEAM: return d->pt_beam[c->index];
+    case MG_CH_VEH_S: return d->veh_s[c->index];
+    case MG_CH_ST_OUT: {
+      double o[6];
+      if (!d->gY || mg_struct_output_eval(m->st, c->index / 6, d->gY, d->gV, d->gA, o)) return NAN;
+      /* structure axes (z down, y right) to track axes (z up, y left) */
+      return -o[c->index % 6];
+    }
     default: return 0;
   }
 }

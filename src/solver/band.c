@@ -46,19 +46,19 @@ void mgu_band_add(int kd, int ldab, double* ab, int i, int j, double v) {
   ab[kd + i - j + (long)j * ldab] += v;
 }
 
-void mgu_band_cholsolve(int n, int kd, int ldab, const double* u, double* b) {
+void mgu_band_cholsolve(int n, int kd, int ldab, const double* u, const double* dinv, double* b) {
   // U^T z = b (forward), then U x = z (backward); U(i,j) = u[kd + i - j + j*ldab]
   for (int j = 0; j < n; j++) {
     const double* col = u + (long)j * ldab + kd - j;
     int i0 = j - kd > 0 ? j - kd : 0;
     double s = b[j];
     for (int i = i0; i < j; i++) s -= col[i] * b[i];
-    b[j] = s / col[j];
+    b[j] = dinv ? s * dinv[j] : s / col[j];
   }
   for (int j = n - 1; j >= 0; j--) {
     const double* col = u + (long)j * ldab + kd - j;
     int i0 = j - kd > 0 ? j - kd : 0;
-    double xj = b[j] / col[j];
+    double xj = dinv ? b[j] * dinv[j] : b[j] / col[j];
     b[j] = xj;
     for (int i = i0; i < j; i++) b[i] -= col[i] * xj;
   }

@@ -16,20 +16,10 @@
 #include "maglev/sim.h"
 #include "maglev/status.h"
 #include "model/model_internal.h"
+#include "solver/cvode_internal.h"
+#include "solver/partitioned.h"
 
-typedef struct Solver {
-  SUNContext ctx;
-  void* mem;
-  N_Vector y, yout;
-  SUNMatrix A;
-  SUNLinearSolver LS;
-  const mgModel* m;
-  mgData* d;
-  double* scratch;     /* (nx) derivative scratch for root/output evaluations */
-  int* rootpt;         /* (nroot/2) magnet point of each root pair */
-  int* rootsfound;     /* (nroot) */
-  char cvmsg[512];     /* last message from CVODE's error handler */
-} Solver;
+
 
 void mg_solver_free(void* solver) {
   Solver* s = solver;
@@ -43,11 +33,18 @@ void mg_solver_free(void* solver) {
   free(s->scratch);
   free(s->rootpt);
   free(s->rootsfound);
+  free(s->ut);
   free(s);
 }
 
 static int rhs(sunrealtype t, N_Vector y, N_Vector ydot, void* user) {
   Solver* s = user;
+  if (s->u0) { /* partitioned coupling: guideway inputs linear over the step */
+    double a = (t - s->tn) / s->dt;
+    int n6 = 6 * s->m->nmagpt;
+    for (int i = 0; i < n6; i++) s->ut[i] = s->u0[i] + a * (s->u1[i] - s->u0[i]);
+    s->d->u_in = s->ut;
+  }
   int r = mg_eval(s->m, s->d, t, N_VGetArrayPointer(y), N_VGetArrayPointer(ydot));
   return r > 0 ? 1 : r < 0 ? -1 : 0;
 }
@@ -112,7 +109,7 @@ mgSimOptions mg_sim_options_default(const mgModel* m) {
   return o;
 }
 
-static int solver_setup(const mgModel* m, mgData* d, double t0, char* msg, size_t msgsz) {
+int mg_cvode_setup(const mgModel* m, mgData* d, double t0, char* msg, size_t msgsz) {
   const mgSpecSolver* so = &m->spec->solver;
   int n = m->nx;
   Solver* s = calloc(1, sizeof(*s));
@@ -126,7 +123,9 @@ static int solver_setup(const mgModel* m, mgData* d, double t0, char* msg, size_
   s->scratch = calloc((size_t)n + 1, sizeof(double));
   s->rootpt = calloc((size_t)m->nroot / 2 + 1, sizeof(int));
   s->rootsfound = calloc((size_t)m->nroot + 1, sizeof(int));
-  if (!s->y || !s->yout || !s->scratch || !s->rootpt || !s->rootsfound) return MG_ERR_MEMORY;
+  s->ut = calloc((size_t)6 * m->nmagpt + 1, sizeof(double));
+  if (!s->y || !s->yout || !s->scratch || !s->rootpt || !s->rootsfound || !s->ut)
+    return MG_ERR_MEMORY;
   memcpy(N_VGetArrayPointer(s->y), d->x, (size_t)n * sizeof(double));
   s->mem = CVodeCreate(so->method == MG_METHOD_ADAMS ? CV_ADAMS : CV_BDF, s->ctx);
   if (!s->mem) return MG_ERR_MEMORY;
@@ -167,7 +166,7 @@ cvfail:
   return MG_ERR_SOLVER;
 }
 
-static void fill_stats(const Solver* s, mgSimStats* st, double t) {
+void mg_cvode_stats(const Solver* s, mgSimStats* st, double t) {
   long v = 0;
   CVodeGetNumSteps(s->mem, &v);
   st->steps = v;
@@ -218,9 +217,11 @@ int mg_simulate(const mgModel* m, mgData* d, const mgSimOptions* opt, mgOutputFn
                 mgSimStats* stats, char* msg, size_t msgsz) {
   memset(stats, 0, sizeof(*stats));
   msg[0] = 0;
+  if (m->st && m->spec->solver.coupling == MG_COUPLING_PARTITIONED)
+    return mg_simulate_partitioned(m, d, opt, out, ctx, stats, msg, msgsz);
   mg_solver_free(d->solver);
   d->solver = NULL;
-  int st = solver_setup(m, d, opt->t0, msg, msgsz);
+  int st = mg_cvode_setup(m, d, opt->t0, msg, msgsz);
   Solver* s = d->solver;
   if (st) {
     if (!msg[0]) snprintf(msg, msgsz, "%s", mg_strerror(st));
@@ -247,7 +248,7 @@ int mg_simulate(const mgModel* m, mgData* d, const mgSimOptions* opt, mgOutputFn
     const mgSpecMagnet* mg = &m->spec->mag[m->pt_mag[which]];
     snprintf(msg, msgsz, "t = %.6g s: %s: initial gap %.6g m outside [0, %.6g] m", t,
              point_name(m, which), d->kin[which].gap, 2 * mg->S0);
-    fill_stats(s, stats, t);
+    mg_cvode_stats(s, stats, t);
     return MG_ERR_LEVITATION;
   }
   if (out && out(m, d, ctx)) return MG_ERR_INTERRUPT;
@@ -334,6 +335,6 @@ int mg_simulate(const mgModel* m, mgData* d, const mgSimOptions* opt, mgOutputFn
     memcpy(d->x, y, (size_t)n * sizeof(double));
     d->t = t;
   }
-  fill_stats(s, stats, t);
+  mg_cvode_stats(s, stats, t);
   return status;
 }

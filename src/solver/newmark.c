@@ -22,7 +22,8 @@ struct mgNewmark {
   double a[8];
   double* keff;          // (ldab x n) Cholesky factor of the effective stiffness
   double* mfac;          // (ldab x n) Cholesky factor of M
-  double* buf;           // (8 n) storage of the vectors below (commit swaps pointers)
+  double* buf;           // (10 n) storage of the vectors below (commit swaps pointers)
+  double *kinv, *minv;   // (n) reciprocal diagonals of the two factors
   double *Y, *V, *A;     // committed state (n)
   double *Yt, *Vt, *At;  // trial state (n)
   double *r, *t;         // scratch (n)
@@ -90,7 +91,7 @@ int mg_newmark_create(const mgBandSystem* sys, double dt, const mgNewmarkOptions
   nm->beta = o.beta;
   nm->keff = malloc(nb * sizeof(double));
   nm->mfac = malloc(nb * sizeof(double));
-  nm->buf = nm->Y = calloc(8 * (size_t)n, sizeof(double));
+  nm->buf = nm->Y = calloc(10 * (size_t)n, sizeof(double));
   if (!nm->keff || !nm->mfac || !nm->buf) {
     mg_newmark_free(nm);
     return MG_ERR_MEMORY;
@@ -102,6 +103,8 @@ int mg_newmark_create(const mgBandSystem* sys, double dt, const mgNewmarkOptions
   nm->At = nm->Y + 5 * n;
   nm->r = nm->Y + 6 * n;
   nm->t = nm->Y + 7 * n;
+  nm->kinv = nm->Y + 8 * n;
+  nm->minv = nm->Y + 9 * n;
   double g = o.gamma, b = o.beta;
   double* a = nm->a;
   a[0] = 1.0 / (b * dt * dt);
@@ -131,6 +134,10 @@ int mg_newmark_create(const mgBandSystem* sys, double dt, const mgNewmarkOptions
     mg_newmark_free(nm);
     return info > 0 ? MG_ERR_SINGULAR : MG_ERR_LAPACK;
   }
+  for (int j = 0; j < n; j++) {
+    nm->kinv[j] = 1.0 / nm->keff[sys->kd + (size_t)j * sys->ldab];
+    nm->minv[j] = 1.0 / nm->mfac[sys->kd + (size_t)j * sys->ldab];
+  }
   *out = nm;
   return MG_OK;
 }
@@ -146,7 +153,7 @@ int mg_newmark_set_state(mgNewmark* nm, const double* Y, const double* V, const 
   // M A = f - C V - K Y
   mgu_band_symv(n, s->kd, s->ldab, s->C, -1.0, nm->V, 1.0, nm->A);
   mgu_band_symv(n, s->kd, s->ldab, s->K, -1.0, nm->Y, 1.0, nm->A);
-  mgu_band_cholsolve(n, s->kd, s->ldab, nm->mfac, nm->A);
+  mgu_band_cholsolve(n, s->kd, s->ldab, nm->mfac, nm->minv, nm->A);
   nm->have_trial = 0;
   nm->steps = 0;
   for (int i = 0; i < n; i++)
@@ -169,7 +176,7 @@ int mg_newmark_predict(mgNewmark* nm, const double* f_next, double* Y_next) {
   for (int i = 0; i < n; i++) t[i] = a[1] * nm->Y[i] + a[4] * nm->V[i] + a[5] * nm->A[i];
   mgu_band_symv(n, s->kd, s->ldab, s->C, 1.0, t, 1.0, r);
   // pre-factored banded solve (same as dpbtrs, cheaper for one column)
-  mgu_band_cholsolve(n, s->kd, s->ldab, nm->keff, r);
+  mgu_band_cholsolve(n, s->kd, s->ldab, nm->keff, nm->kinv, r);
   int bad = 0;
   for (int i = 0; i < n; i++) {
     bad |= !isfinite(r[i]);

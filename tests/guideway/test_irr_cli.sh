@@ -3,6 +3,8 @@
 # usage: test_irr_cli.sh MAGLEV_BINARY SOURCE_DIR WORK_DIR
 set -u
 MG="$1"; SRC="$2"; WORK="$3"
+# sanitizer builds: fontconfig (under PLplot's pngcairo driver) keeps caches for good
+export LSAN_OPTIONS="${LSAN_OPTIONS:+$LSAN_OPTIONS:}suppressions=$SRC/tests/data/lsan_plplot.supp"
 mkdir -p "$WORK" && cd "$WORK" || exit 1
 fail=0
 pass() { echo "PASS $1"; }
@@ -23,10 +25,11 @@ last=$(tail -1 f.csv | cut -d, -f1)
 awk -v x="$last" 'BEGIN { exit !(x > 19999.999 && x < 20000.001) }' && pass "last chainage $last" || bad "last chainage $last"
 awk -F, '!/^#/ && NF != 2 { exit 1 }' f.csv && pass "two columns" || bad "two columns"
 
-"$MG" irregularity "$SRC/models/track/fryba_vertical.yaml" --length 20000 --seed 7 --out f2.csv
-cmp -s f.csv f2.csv && pass "same seed: identical bytes" || bad "same seed: identical bytes"
-"$MG" irregularity "$SRC/models/track/fryba_vertical.yaml" --length 20000 --seed 8 --out f3.csv
-cmp -s f.csv f3.csv && bad "different seed: different track" || pass "different seed: different track"
+"$MG" irregularity "$SRC/models/track/fryba_vertical.yaml" --length 3000 --seed 7 --out f1.csv
+"$MG" irregularity "$SRC/models/track/fryba_vertical.yaml" --length 3000 --seed 7 --out f2.csv
+cmp -s f1.csv f2.csv && pass "same seed: identical bytes" || bad "same seed: identical bytes"
+"$MG" irregularity "$SRC/models/track/fryba_vertical.yaml" --length 3000 --seed 8 --out f3.csv
+cmp -s f1.csv f3.csv && bad "different seed: different track" || pass "different seed: different track"
 
 # Welch PSD against the target, PNG and SVG plots
 "$MG" psd f.csv --out p.csv --target "$SRC/models/track/fryba_vertical.yaml" --plot p.png \

@@ -213,8 +213,73 @@ static void modal_distributed(void) {
   mg_struct_free(st);
 }
 
+/* depth law against its documented formula: the same girder with explicit
+ * stations at every element midpoint carrying hand-scaled properties */
+static void depth_law(void) {
+  double L1 = 42.0, L2 = 56.0, hp = 5.1, hm = 2.7, p = 2.3, le = 3.5;
+  mgStructSpec a, b;
+  mgStructure *sa = NULL, *sb = NULL;
+  char err[256];
+  mg_struct_spec_default(&a);
+  a.kind = MG_STRUCT_FE_GIRDER;
+  a.nspan = 2;
+  a.span[0].length = L1, a.span[1].length = L2;
+  a.element_length = le;
+  a.nsec = 1;
+  uniform_section(&a.sec[0], 3.3e10, 5.5, 18.0, 9.0, 1.35e10, 2600);
+  a.sec[0].A = 7.2, a.sec[0].mass_extra = 9000;
+  a.depth = (mgStructDepthLaw){1, hp, hm, p};
+  mg_struct_spec_span_supports(&a);
+  b = a;
+  b.depth.enabled = 0;
+  b.nsec = 0;
+  // element midpoints: 12 elements of 3.5 m in span 1, 16 in span 2
+  for (int k = 0; k < 2; k++) {
+    double x0 = k ? L1 : 0.0, L = k ? L2 : L1;
+    int ne = (int)ceil(L / le - 1e-9);
+    for (int e = 0; e < ne; e++) {
+      double xi = (e + 0.5) / ne, x = x0 + xi * L;
+      int pier = xi < 0.5 ? (k == 1) : (k == 0);  // the middle support
+      double d = xi < 0.5 ? 1 - 2 * xi : 2 * xi - 1, h = hm + (pier ? (hp - hm) * d * d : 0.0);
+      double r = h / hm;
+      mgStructSection* s = &b.sec[b.nsec++];
+      *s = a.sec[0];
+      s->x = x, s->A *= r, s->Iz *= r, s->mass_extra *= r, s->J *= r * r, s->Iy *= pow(r, p);
+      s->Ip = (a.sec[0].Iy + a.sec[0].Iz) * pow(r, p);
+    }
+  }
+  int ra = mg_struct_compile(&a, &sa, err, sizeof(err));
+  int rb = mg_struct_compile(&b, &sb, err, sizeof(err));
+  check_true("compile depth law and explicit stations", ra == MG_OK && rb == MG_OK);
+  if (sa && sb) {
+    double* Ya = static_response(sa, 0, 47.3, 0.0, 1e6, 2e5);
+    double* Yb = static_response(sb, 0, 47.3, 0.0, 1e6, 2e5);
+    double za[3], zb[3], ya[3], yb[3];
+    mg_struct_sample(sa, 0, 61.7, 0.0, Ya, za, ya);
+    mg_struct_sample(sb, 0, 61.7, 0.0, Yb, zb, yb);
+    check_rel("depth law: vertical deflection = explicit stations", za[0], zb[0], 1e-12);
+    check_rel("depth law: lateral deflection = explicit stations", ya[0], yb[0], 1e-12);
+    check_rel("depth law: omega1 = explicit stations", mg_struct_omega(sa, 0, NULL),
+              mg_struct_omega(sb, 0, NULL), 1e-12);
+    // and the haunch stiffens: less deflection than the uniform h_mid girder
+    mgStructSpec c = a;
+    mgStructure* sc = NULL;
+    c.depth.enabled = 0;
+    mg_struct_compile(&c, &sc, err, sizeof(err));
+    double* Yc = static_response(sc, 0, 47.3, 0.0, 1e6, 2e5);
+    double zc[3];
+    mg_struct_sample(sc, 0, 61.7, 0.0, Yc, zc, NULL);
+    check_true("haunched girder deflects less than the uniform one", za[0] < zc[0]);
+    free(Ya), free(Yb), free(Yc);
+    mg_struct_free(sc);
+  }
+  mg_struct_free(sa);
+  mg_struct_free(sb);
+}
+
 int main(void) {
   three_span();
+  depth_law();
   torsion();
   reciprocity();
   modal_distributed();

@@ -1,13 +1,17 @@
 /* Valid model files: parameters, expressions, nested repeat, include with
- * prefix/offset/parameters, --set, and a repeat-written model against the
- * same model written out in full (tests/data/good/). */
+ * prefix/offset/parameters, --set, a repeat-written model against the
+ * same model written out in full, flexible tracks (structures, irregularities)
+ * and the coupling options of the solver (tests/data/good/). */
 #include <math.h>
 #include <stdio.h>
 #include <string.h>
 
 #include "check.h"
+#include "maglev/irregularity.h"
 #include "maglev/magnet.h"
 #include "maglev/spec.h"
+#include "maglev/status.h"
+#include "maglev/structure.h"
 
 #ifndef M_PI
 #define M_PI 3.14159265358979323846
@@ -318,8 +322,209 @@ static void test_vehicles(void) {
   mg_spec_free(s);
 }
 
+/* coupling defaults, with and without a solver section */
+static void check_coupling_defaults(const char* what, const mgSpecSolver* so) {
+  char w[160];
+  snprintf(w, sizeof(w), "%s: coupling defaults (monolithic, cvode, aitken, stop)", what);
+  check_true(w, so->coupling == MG_COUPLING_MONOLITHIC && so->vehicle_integrator == MG_VEHINT_CVODE &&
+                    so->relaxation == MG_RELAX_AITKEN && so->coupling_warn == 0 &&
+                    so->coupling_maxit == 20);
+  snprintf(w, sizeof(w), "%s: dt default", what);
+  check_rel(w, so->dt, 1e-3, 0);
+  snprintf(w, sizeof(w), "%s: coupling_tol default", what);
+  check_rel(w, so->coupling_tol, 1e-8, 0);
+  snprintf(w, sizeof(w), "%s: omega default", what);
+  check_rel(w, so->omega, 1.0, 0);
+}
+
+static void test_defaults(void) {
+  mgSpec* s = load("train.yaml", 0, NULL); /* solver section without coupling keys */
+  if (check_true("train.yaml loads", s != NULL)) {
+    check_coupling_defaults("train.yaml", &s->solver);
+    check_true("rigid track by default", s->track.type == MG_TRACK_RIGID && !s->track.structure);
+    check_true("no irregularities by default", !s->track.line[0].irr && !s->track.line[1].irr);
+    check_true("newmark defaults without a structure",
+               s->track.newmark_gamma == 0.5 && s->track.newmark_beta == 0.25 &&
+                   s->track.newmark_allow_unstable == 0);
+    check_true("magnet rail default auto", s->mag[0].rail == MG_RAIL_AUTO);
+    mg_spec_free(s);
+  }
+  s = load("nest_main.yaml", 0, NULL); /* no solver section, no track section */
+  if (check_true("nest_main.yaml loads", s != NULL)) {
+    check_coupling_defaults("no solver section", &s->solver);
+    check_true("no track section: one line main", s->track.nline == 1 &&
+                                                      !strcmp(s->track.line[0].name, "main") &&
+                                                      s->track.type == MG_TRACK_RIGID);
+    check_abs("structure_origin default", s->track.structure_origin, 0, 0);
+    mg_spec_free(s);
+  }
+}
+
+static void test_flexible_modal(void) {
+  mgSpec* s = load("flexible_modal.yaml", 0, NULL);
+  if (!check_true("flexible_modal.yaml loads", s != NULL)) return;
+  const mgSpecTrack* tr = &s->track;
+  double L1 = 24.768, L2 = 1.25 * L1, EI = 3.1e10 * 2.385, m = 2417.5;
+  check_true("type inferred flexible", tr->type == MG_TRACK_FLEXIBLE);
+  const mgStructSpec* st = tr->structure;
+  if (check_true("structure parsed", st != NULL)) {
+    check_true("modal_spans, 2 spans, name viaduct",
+               st->kind == MG_STRUCT_MODAL_SPANS && st->nspan == 2 && !strcmp(st->name, "viaduct"));
+    check_rel("span 1 length L1", st->span[0].length, L1, 0);
+    check_rel("span 2 length 1.25 L1", st->span[1].length, L2, 1e-15);
+    check_rel("EI = E_c I_b (both spans)", st->span[1].EI, EI, 1e-15);
+    check_rel("mass = m_b", st->span[0].mass, m, 0);
+    check_true("modes 12 / 7 (span override)", st->span[0].nmodes == 12 && st->span[1].nmodes == 7);
+    check_rel("zeta default 0.021", st->span[0].zeta, 0.021, 0);
+    check_rel("zeta override 0.0125", st->span[1].zeta, 0.0125, 0);
+    check_true("2 outputs", st->nout == 2 && !strcmp(st->out[1].name, "mid2"));
+    check_rel("output mid2 s = L1 + L2/2", st->out[1].s, L1 + L2 / 2, 1e-15);
+    /* independent reference: first natural frequency of a simply supported
+     * Euler-Bernoulli span, w1 = (pi/L)^2 sqrt(EI/m) (longest span first) */
+    mgStructure* cs = NULL;
+    char err[768];
+    if (check_true("structure compiles", mg_struct_compile(st, &cs, err, sizeof(err)) == MG_OK)) {
+      check_rel("w1 = (pi/L2)^2 sqrt(EI/m)", mg_struct_omega(cs, 0, NULL),
+                pow(M_PI / L2, 2) * sqrt(EI / m), 1e-12);
+      check_true("19 DOF (12 + 7 modes)", mg_struct_ndof(cs) == 19);
+      mg_struct_free(cs);
+    }
+  }
+  check_true("structure_loc at the structure map (line 13)",
+             tr->structure_loc.line == 13 && strstr(tr->structure_loc.file, "flexible_modal.yaml"));
+  check_rel("structure_origin = x_s", tr->structure_origin, -0.5 * L1, 1e-15);
+  check_rel("newmark gamma from the structure", tr->newmark_gamma, 0.6, 0);
+  check_rel("newmark beta from the structure", tr->newmark_beta, 0.31, 0);
+  check_true("newmark allow_unstable 0", tr->newmark_allow_unstable == 0);
+  const mgIrrRailSpec* ir = tr->line[0].irr;
+  if (check_true("line main has irregularities", tr->nline == 1 && ir != NULL)) {
+    check_true("seed 20261213, line = index 0", ir->seed == 20261213u && ir->line == 0);
+    check_true("components: vertical and alignment given, crosslevel and gauge none",
+               ir->combine == 1 && ir->src[MG_IRR_COMP_VERTICAL].kind == MG_IRR_SRC_SPEC &&
+                   ir->src[MG_IRR_COMP_ALIGNMENT].kind == MG_IRR_SRC_SPEC &&
+                   ir->src[MG_IRR_COMP_CROSSLEVEL].kind == MG_IRR_SRC_NONE &&
+                   ir->src[MG_IRR_COMP_GAUGE].kind == MG_IRR_SRC_NONE);
+    check_rel("irregularity length = L1 + L2 + 20", ir->length, L1 + L2 + 20, 1e-15);
+    check_rel("irregularity x0 = x_s - 10", ir->x0, -0.5 * L1 - 10, 1e-15);
+    check_rel("half_gauge", ir->half_gauge, 1.05, 0);
+    check_rel("vertical lambda_min", ir->src[0].spec.lambda_min, 0.5, 0);
+    check_true("vertical model fryba_vertical",
+               ir->src[0].spec.psd.model == MG_IRR_FRYBA_VERTICAL &&
+                   ir->src[2].spec.psd.model == MG_IRR_FRYBA_ALIGNMENT);
+  }
+  check_coupling_defaults("flexible_modal.yaml", &s->solver);
+  check_rel("scenario x0 = x_s", s->vehicle[0].x0, -0.5 * L1, 1e-15);
+  mg_spec_free(s);
+}
+
+static void test_flexible_fe(void) {
+  mgSpec* s = load("flexible_fe.yaml", 0, NULL);
+  if (!check_true("flexible_fe.yaml loads", s != NULL)) return;
+  const mgSpecTrack* tr = &s->track;
+  double Ls = 31.25, E = 3.45e10, Iy = 4.785, bh = 1.1;
+  check_true("type flexible (given)", tr->type == MG_TRACK_FLEXIBLE);
+  const mgStructSpec* st = tr->structure;
+  if (check_true("structure parsed", st != NULL)) {
+    check_true("fe_girder 'girder', 2 spans",
+               st->kind == MG_STRUCT_FE_GIRDER && !strcmp(st->name, "girder") && st->nspan == 2);
+    check_rel("span 2 = 1.5 Ls", st->span[1].length, 1.5 * Ls, 1e-15);
+    check_rel("element_length Ls/10", st->element_length, Ls / 10, 1e-15);
+    check_true("one uniform section", st->nsec == 1);
+    check_rel("Iy = Iy0", st->sec[0].Iy, Iy, 0);
+    check_rel("Iz = 7.5 Iy0", st->sec[0].Iz, 7.5 * Iy, 1e-15);
+    check_rel("G = E/(2(1 + nu))", st->sec[0].G, E / 2.4, 1e-15);
+    check_rel("mass_extra", st->sec[0].mass_extra, 3.4e3, 0);
+    check_true("supports auto: 3 (pinned + 2 rollers)",
+               st->nsup == 3 && st->sup[0].fix == MG_SUPPORT_PINNED &&
+                   st->sup[2].fix == MG_SUPPORT_ROLLER);
+    check_rel("support 3 at 2.5 Ls", st->sup[2].x, 2.5 * Ls, 1e-15);
+    check_rel("damping zeta 2", st->damping.zeta[1], 0.035, 0);
+    check_rel("damping freq 2", st->damping.freq[1], 11.75, 0);
+    check_true("2 structure lines", st->nline == 2 && !strcmp(st->line[1].name, "right"));
+    check_rel("line left ey = -b_h", st->line[0].ey, -bh, 0);
+    check_rel("line right ez = -h_rail", st->line[1].ez, -1.35, 0);
+    check_true("output P1 on line right", st->nout == 1 && st->out[0].line == 1);
+    check_rel("output P1 s = 0.4 Ls", st->out[0].s, 0.4 * Ls, 1e-15);
+  }
+  check_true("newmark defaults (structure has no newmark)",
+             tr->newmark_gamma == 0.5 && tr->newmark_beta == 0.25 && !tr->newmark_allow_unstable);
+  check_abs("structure_origin default 0", tr->structure_origin, 0, 0);
+  check_true("2 track lines", tr->nline == 2 && !strcmp(tr->line[1].name, "right"));
+  check_rel("track line left y = b_h", tr->line[0].y, bh, 0);
+  const mgIrrRailSpec *a = tr->line[0].irr, *b = tr->line[1].irr;
+  if (check_true("both lines have irregularities", a && b && a != b)) {
+    check_true("left: own spec, line 5 kept, seed 77",
+               a->line == 5 && a->seed == 77 && a->combine == 1 &&
+                   a->src[MG_IRR_COMP_VERTICAL].kind == MG_IRR_SRC_SPEC);
+    check_true("right: track-level spec, line = index 1, seed 4242",
+               b->line == 1 && b->seed == 4242 && b->combine == 0 &&
+                   b->src[MG_IRR_LEV_LEFT].kind == MG_IRR_SRC_SPEC &&
+                   b->src[MG_IRR_GUI_LEFT].kind == MG_IRR_SRC_NONE);
+    check_rel("right: lev_right A", b->src[MG_IRR_LEV_RIGHT].spec.psd.A, 3.5e-7, 0);
+    check_rel("right: length 2.5 Ls + 40", b->length, 2.5 * Ls + 40, 1e-15);
+    check_rel("left: length 2.5 Ls + 40", a->length, 2.5 * Ls + 40, 1e-15);
+  }
+  const mgSpecSolver* so = &s->solver;
+  check_true("coupling partitioned, pim, fixed, warn",
+             so->coupling == MG_COUPLING_PARTITIONED && so->vehicle_integrator == MG_VEHINT_PIM &&
+                 so->relaxation == MG_RELAX_FIXED && so->coupling_warn == 1);
+  check_rel("dt", so->dt, 2.5e-4, 0);
+  check_rel("coupling_tol", so->coupling_tol, 3.75e-9, 0);
+  check_true("coupling_maxit 35", so->coupling_maxit == 35);
+  check_rel("omega", so->omega, 0.35, 0);
+  check_true("solver others default", so->method == MG_METHOD_BDF && so->rtol == 1e-6);
+  check_true("magnet rails: left, right, auto", s->mag[0].rail == MG_RAIL_LEFT &&
+                                                    s->mag[1].rail == MG_RAIL_RIGHT &&
+                                                    s->mag[2].rail == MG_RAIL_AUTO);
+  check_true("magnet lines", s->mag[0].line == 0 && s->mag[1].line == 1);
+  mg_spec_free(s);
+}
+
+/* the shipped validation models (moving force over the Biggs beam) load */
+static void test_validation_models(void) {
+  const char* files[] = {"moving_force_a025.yaml", "moving_force_a050.yaml",
+                         "moving_force_a100.yaml"};
+  const double alpha[] = {0.25, 0.5, 1.0};
+  for (int i = 0; i < 3; i++) {
+    char path[1024], err[1024], w[160];
+    snprintf(path, sizeof(path), "%s/models/validation/%s", MG_SOURCE_DIR, files[i]);
+    mgSpec* s = mg_spec_load(path, 0, NULL, err, sizeof(err));
+    snprintf(w, sizeof(w), "%s loads", files[i]);
+    if (!check_true(w, s != NULL)) {
+      printf("  %s\n", err);
+      continue;
+    }
+    double L = 25, EI = 2.87e9 * 2.9, m = 2303, vcr = M_PI / L * sqrt(EI / m);
+    double v = alpha[i] * vcr;
+    const mgStructSpec* st = s->track.structure;
+    snprintf(w, sizeof(w), "%s: modal_spans, 1 span of 25 m, 20 modes, undamped", files[i]);
+    check_true(w, st && st->kind == MG_STRUCT_MODAL_SPANS && st->nspan == 1 &&
+                      st->span[0].length == L && st->span[0].nmodes == 20 &&
+                      st->span[0].zeta == 0 && st->span[0].c == 0 && st->nout == 1 &&
+                      !strcmp(st->out[0].name, "mid") && st->out[0].s == L / 2);
+    snprintf(w, sizeof(w), "%s: v = alpha v_cr", files[i]);
+    check_rel(w, s->vehicle[0].speed, v, 1e-14);
+    snprintf(w, sizeof(w), "%s: duration 2 L/v", files[i]);
+    check_rel(w, s->scenario.duration, 2 * L / v, 1e-14);
+    snprintf(w, sizeof(w), "%s: one body without DOF, one magnet P = 5750 g", files[i]);
+    check_true(w, s->nbody == 1 && !memchr(s->body[0].free, 1, 6) && s->nmag == 1 &&
+                      s->mag[0].F0 == 5750 * 9.81 &&
+                      s->mag[0].param[mg_magnet_param_index(s->mag[0].type, "kp")] == 0 &&
+                      s->mag[0].param[mg_magnet_param_index(s->mag[0].type, "cp")] == 0);
+    snprintf(w, sizeof(w), "%s: force point at chainage 0 at t = 0", files[i]);
+    check_abs(w, s->vehicle[0].x0 + s->body[0].pos[0] + s->mag[0].point[0] - s->track.structure_origin, 0, 0);
+    snprintf(w, sizeof(w), "%s: monolithic, rate >= 2000 Hz", files[i]);
+    check_true(w, s->solver.coupling == MG_COUPLING_MONOLITHIC && s->scenario.rate >= 2000);
+    mg_spec_free(s);
+  }
+}
+
 int main(void) {
   test_train();
+  test_defaults();
+  test_flexible_modal();
+  test_flexible_fe();
+  test_validation_models();
   test_vehicles();
   test_set();
   test_nested();

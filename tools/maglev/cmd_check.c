@@ -5,9 +5,40 @@
 
 #include "cli_common.h"
 #include "commands.h"
+#include "linear_report.h"
 #include "maglev/model.h"
 #include "maglev/statics.h"
 #include "maglev/status.h"
+
+/* largest model (states) for the eigen-analysis in check: dense O(n^3) */
+#define CHECK_LINEAR_MAX_STATES 2000
+
+/* linear analysis summary; the unstable eigenvalues as warnings on stderr */
+static void check_linear(const mgModel* m) {
+  if (m->nx > CHECK_LINEAR_MAX_STATES) {
+    printf("linear analysis: skipped (%d states > %d; use maglev linear)\n", m->nx,
+           CHECK_LINEAR_MAX_STATES);
+    return;
+  }
+  mgData* d = mg_data_create(m);
+  if (!d) {
+    printf("linear analysis: skipped (out of memory)\n");
+    return;
+  }
+  mgLinearReport rep;
+  char err[1024];
+  if (mg_cli_linear_analyse(m, d, MG_EQ_NEWTON, MG_MODE_SORT_REAL, &rep, err, sizeof(err))) {
+    printf("linear analysis: skipped (%s; see maglev linear --equilibrium integrate)\n", err);
+  } else {
+    double mx = -INFINITY;
+    for (int i = 0; i < rep.n; i++) mx = fmax(mx, rep.wr[i]);
+    printf("linear analysis: %d eigenvalues, largest real part %.6g 1/s: %s\n", rep.n, mx,
+           rep.nunstable ? "UNSTABLE" : "stable");
+    if (rep.nunstable) mg_cli_linear_warn(stderr, m, &rep);
+  }
+  mg_cli_linear_report_free(&rep);
+  mg_data_free(d);
+}
 
 static void help(void) {
   printf(
@@ -16,7 +47,12 @@ static void help(void) {
       "states (mechanical, magnet/controller/observer, sensor), the total mass,\n"
       "and the static load of every magnet point and contact point at the static\n"
       "equilibrium of the mechanics (Newton on the static equations with the\n"
-      "magnet states held at their initial values).\n");
+      "magnet states held at their initial values).\n\n"
+      "Then the linear analysis of `maglev linear` (Newton equilibrium of the full\n"
+      "state equations, linearisation, eigenvalues): a one-line summary, and a\n"
+      "warning listing the unstable eigenvalues on stderr if there are any. It is\n"
+      "skipped (with a note) above %d states or when Newton finds no equilibrium.\n",
+      CHECK_LINEAR_MAX_STATES);
 }
 
 int cmd_check(int argc, char** argv) {
@@ -106,6 +142,7 @@ int cmd_check(int argc, char** argv) {
     }
   }
   mg_data_free(d);
+  check_linear(m);
   mg_model_free(m);
   return MG_EXIT_OK;
 }

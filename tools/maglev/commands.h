@@ -12,6 +12,7 @@
 int cmd_check(int argc, char** argv);
 int cmd_run(int argc, char** argv);
 int cmd_linear(int argc, char** argv);
+int cmd_sweep(int argc, char** argv);
 int cmd_irregularity(int argc, char** argv);
 int cmd_psd(int argc, char** argv);
 

@@ -1,5 +1,5 @@
-/* For each PSD model a 20 km realization: the Welch PSD lies within +-15 % of
- * the target in every 1/3-octave band inside the synthesis band, and the
+/* Shared by test_irr_psd_*.c. For each PSD model a 20 km realization: the
+ * Welch PSD lies within +-15 % of the target in every 1/3-octave band inside the synthesis band, and the
  * sample variance matches the integral of S over the band within 3 %. The
  * reference is the PSD formula itself (closed forms of seed 000 eqs. 48-51,
  * seed 004 sect. 29.5.2), integrated numerically. */
@@ -12,6 +12,9 @@
 #include "maglev/irregularity.h"
 
 #define TWO_PI 6.283185307179586
+
+#ifndef MAGLEV_TESTS_IRR_PSD_COMMON_H
+#define MAGLEV_TESTS_IRR_PSD_COMMON_H
 
 static double sample_var(const double* tab, int n) {
   double m = 0, v = 0;
@@ -112,15 +115,4 @@ static void run_model(const char* name, int model, int method) {
   mg_irr_spec_free(&s);
 }
 
-int main(void) {
-  run_model("fryba_vertical", MG_IRR_FRYBA_VERTICAL, MG_IRR_HARMONIC);
-  run_model("fryba_crosslevel", MG_IRR_FRYBA_CROSSLEVEL, MG_IRR_HARMONIC);
-  run_model("fryba_alignment", MG_IRR_FRYBA_ALIGNMENT, MG_IRR_HARMONIC);
-  run_model("fryba_gauge", MG_IRR_FRYBA_GAUGE, MG_IRR_HARMONIC);
-  run_model("maglev_a_omega2", MG_IRR_A_OMEGA2, MG_IRR_HARMONIC);
-  run_model("shanghai", MG_IRR_SHANGHAI, MG_IRR_HARMONIC);
-  run_model("table", MG_IRR_TABLE, MG_IRR_HARMONIC);
-  run_model("fryba_vertical (fft)", MG_IRR_FRYBA_VERTICAL, MG_IRR_FFT);
-  run_model("maglev_a_omega2 (fft)", MG_IRR_A_OMEGA2, MG_IRR_FFT);
-  return mg_check_done();
-}
+#endif

@@ -1,0 +1,2 @@
+scenario: {duration: 1}
+solver: {coupling_tol: -1e-8}

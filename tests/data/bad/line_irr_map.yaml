@@ -1,0 +1,4 @@
+track:
+  lines:
+    - {name: main, irregularities: [fryba_vertical]}
+scenario: {duration: 1}

@@ -1,0 +1,3 @@
+scenario: {duration: 1}
+solver:
+  coupling_maxit: 0

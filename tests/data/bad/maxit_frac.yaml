@@ -1,0 +1,2 @@
+scenario: {duration: 1}
+solver: {coupling_maxit: 12.5}

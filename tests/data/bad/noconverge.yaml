@@ -1,0 +1,3 @@
+scenario: {duration: 1}
+solver:
+  on_noconverge: ignore

@@ -1,0 +1,2 @@
+scenario: {duration: 1}
+solver: {relaxation: fixed, omega: 0}

@@ -1,0 +1,4 @@
+track:
+  type: flexible
+  lines: [{name: main}]
+scenario: {duration: 1}

@@ -1,0 +1,3 @@
+track:
+  structure: biggs
+scenario: {duration: 1}

@@ -1,0 +1,2 @@
+scenario: {duration: 1}
+solver: {coupling: partitioned, vehicle_integrator: euler}
