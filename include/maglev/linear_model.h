@@ -1,7 +1,10 @@
 /* maglev: equilibrium and linearisation of a compiled model (seed 004 §29.9).
  *
  * Equilibrium: Newton's method on the static equations (all accelerations and
- * first-order state derivatives zero, velocities zero), with a least-squares
+ * first-order state derivatives zero, velocities zero; the derivative of a
+ * first-order state that no equation depends on, e.g. the gap integral of a
+ * controller with Uis = 0, need not vanish and that state keeps its value),
+ * with a least-squares
  * step so that undetermined states (an integrator with zero gain, a free
  * rigid-body coordinate) keep their values; where Newton does not converge,
  * integration at v = 0 until the kinetic energy falls below a threshold

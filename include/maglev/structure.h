@@ -185,8 +185,10 @@ const char* mg_struct_dof_name(const mgStructure* st, int i);
 /* The system matrices in band storage (borrowed). */
 void mg_struct_system(const mgStructure* st, mgBandSystem* sys);
 
-/* Total length (m) and number of lines. */
+/* Total length (m). */
 double mg_struct_length(const mgStructure* st);
+
+/* Number of guideway lines. */
 int mg_struct_nline(const mgStructure* st);
 
 /* Index of a line by name, or -1. */
@@ -220,9 +222,13 @@ int mg_struct_load(const mgStructure* st, int line, double s, double len, double
 int mg_struct_sample(const mgStructure* st, int line, double s, double len, const double* Y,
                      double z[3], double y[3]);
 
-/* Output points. */
+/* Number of named output points. */
 int mg_struct_nout(const mgStructure* st);
+
+/* Index of an output point by name ("mid", "P3"), or -1. */
 int mg_struct_output_find(const mgStructure* st, const char* name);
+
+/* Name of output point k, or NULL. */
 const char* mg_struct_output_name(const mgStructure* st, int k);
 
 /* Output k: out[0..5] = vertical and lateral displacement, velocity,

@@ -17,6 +17,13 @@
 # magnet pole faces; j = 1 is the front module (x > 0), side s = 1 is left
 # (y > 0), s = 2 right.
 #
+# Checks (tests/cli/test_cme_car.sh): `maglev check` 55 DOF, 210 states,
+# static load G0 = 7787.18 N on every magnet at zero displacement (the
+# preloaded nominal state is the static equilibrium); `maglev linear`: all
+# 210 eigenvalues Re <= -0.228 1/s, zeta >= 0.03 (lateral passive modes),
+# >= 0.70 (vertical/controller modes); from `--set z0_c=0.001` the cabin
+# returns at the cabin-bounce eigenvalue -2.07 1/s.
+#
 # Every geometric quantity below is an ASSUMPTION (the seed gives only the
 # masses, inertias, stiffnesses, dampings, magnet data and the cabin size);
 # see docs/assumptions.md, "CME car (seed 000)".
@@ -56,9 +63,20 @@ parameters:
   d0: 0.164              # m, magnet width (guide force ke = 2 G0/(pi d0), eq. 7)
   G0: (m_c/40 + m_b/4)*g # N, static force per magnet, eq. (3): 7787.18 N
   # --- control and observer gains (not in seed 000; chosen by the linear
-  # analysis of this car, docs/assumptions.md "CME car (seed 000)").
-  # Started from the 1-DOF proposal ka = 240, kv = 1.02e4, kd = 1.98e5,
-  # L1 = 280, L2 = 4e4 (mass G0/g per magnet); see the notes there.
+  # analysis of this car, `maglev linear models/cme/car.yaml --sort damping`;
+  # docs/assumptions.md "CME car (seed 000)"). The 1-DOF proposal (ka = 240,
+  # kv = 1.02e4, kd = 1.98e5: each magnet carrying G0/g = 794 kg rigidly) is
+  # stable on the full car, but its least-damped controlled modes are the
+  # bogie-module pitch modes at 2.9 Hz, zeta = 0.46: a module pitches on its
+  # front and rear unit (lever 0.65 m) against J_by = 1800 kg m^2, i.e.
+  # ~2100 kg per unit, while the bogie bounce sees only ~420 kg per unit
+  # (the cabin is decoupled above the air-spring frequency). More rate gain
+  # and less gap gain: kv 1.02e4 -> 1.3e4, kd 1.98e5 -> 1.6e5 gives every
+  # vertical/controller mode zeta >= 0.70 (module pitch 2.14-2.17 Hz, zeta
+  # 0.70-0.71; observer error pairs 22.7 Hz, zeta = L1/(2 sqrt(L2)) = 0.70).
+  # The lateral modes do not depend on these gains (no lateral control):
+  # least damped 1.98 Hz, zeta = 0.031 (bogies of modules 2 and 4 without
+  # a fixed table). Bound for all 210 eigenvalues: zeta >= 0.03, Re < -0.2.
   ka: 240                # V s^2/m, acceleration gain
   kv: 1.3e4              # V s/m, gap-rate gain (1-DOF proposal: 1.02e4)
   kd: 1.6e5              # V/m, gap gain (1-DOF proposal: 1.98e5)

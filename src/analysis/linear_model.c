@@ -51,8 +51,9 @@ static int newton(const mgModel* m, mgData* d, int maxit, double tol, mgEquilibr
   double* r = malloc(((size_t)nx + 1) * sizeof(double));
   double* sv = malloc(((size_t)nx + 1) * sizeof(double));
   double* rs = malloc(((size_t)nx + 1) * sizeof(double));
+  unsigned char* drop = calloc((size_t)nx + 1, 1);
   int st = MG_ERR_NOCONVERGE;
-  if (!isvel || !eq || !unk || !x || !f || !f1 || !J || !r || !sv || !rs) {
+  if (!isvel || !eq || !unk || !x || !f || !f1 || !J || !r || !sv || !rs || !drop) {
     st = MG_ERR_MEMORY;
     goto done;
   }
@@ -76,7 +77,7 @@ static int newton(const mgModel* m, mgData* d, int maxit, double tol, mgEquilibr
     for (int k = 0; k < nu; k++) {
       int i = unk[k], e = eq[i];
       rs[k] = e != i ? g : fabs(x[i]) + 1e-3;
-      r[k] = -f[e] / rs[k];
+      r[k] = drop[k] ? 0 : -f[e] / rs[k];
       res = fmax(res, fabs(r[k]));
     }
     info->iterations = it;
@@ -101,6 +102,18 @@ static int newton(const mgModel* m, mgData* d, int maxit, double tol, mgEquilibr
         int e = eq[unk[k]];
         J[(size_t)c * nu + k] = (f1[e] - f[e]) / h / rs[k];
       }
+    }
+    /* a first-order state that no equation depends on (zero column: e.g. the
+     * gap integral of a controller with Uis = 0) may drift at the
+     * equilibrium; its own equation (dS = 0) is dropped, it keeps its value */
+    for (int c = 0; c < nu; c++) {
+      if (eq[unk[c]] != unk[c]) continue;
+      int zero = 1;
+      for (int k = 0; k < nu && zero; k++) zero = J[(size_t)c * nu + k] == 0;
+      if (!zero) continue;
+      drop[c] = 1;
+      r[c] = 0;
+      for (int j = 0; j < nu; j++) J[(size_t)j * nu + c] = 0;
     }
     int rank = 0;
     int info_l = LAPACKE_dgelsd(LAPACK_COL_MAJOR, nu, nu, 1, J, nu, r, nu, sv, 1e-12, &rank);
@@ -134,6 +147,7 @@ done:
   free(r);
   free(sv);
   free(rs);
+  free(drop);
   return st;
 }
 

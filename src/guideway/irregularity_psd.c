@@ -6,6 +6,12 @@
 
 #include "guideway/irregularity_internal.h"
 
+/* bytes identical on every machine: no fused multiply-add contraction
+ * (GCC in ISO C mode does not contract; clang needs the pragma) */
+#if defined(__clang__)
+#pragma STDC FP_CONTRACT OFF
+#endif
+
 static const char* const model_names[] = {"fryba_vertical", "fryba_crosslevel",
                                           "fryba_alignment", "fryba_gauge",
                                           "maglev_a_omega2", "shanghai",

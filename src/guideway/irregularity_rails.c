@@ -77,6 +77,7 @@ int mg_irr_rails_create(const mgIrrRailSpec* rs, mgIrrRails* out, char* err, siz
   }
   mgIrregularity* src[4] = {NULL, NULL, NULL, NULL};
   const mgIrregularity* use[4];
+  double scale[4];
   int zero[4];
   int rc = -1;
   /* a zero profile on the rail-set grid, for absent sources */
@@ -90,6 +91,8 @@ int mg_irr_rails_create(const mgIrrRailSpec* rs, mgIrrRails* out, char* err, siz
     src[i] = realize(rs, i, &zero[i], err, errsz);
     if (!src[i] && !zero[i]) goto done;
     use[i] = zero[i] ? zg : src[i];
+    /* the factor divides measured sources too (spec sources have it applied) */
+    scale[i] = rs->src[i].kind == MG_IRR_SRC_CSV ? 1.0 / rs->factor : 1.0;
   }
   const mgIrregularity* part[3];
   double coef[3];
@@ -102,17 +105,20 @@ int mg_irr_rails_create(const mgIrrRailSpec* rs, mgIrrRails* out, char* err, siz
       int lev = lv < 2, right = lv & 1;
       part[0] = zg;
       coef[0] = 1.0;
-      part[1] = use[lev ? MG_IRR_COMP_VERTICAL : MG_IRR_COMP_ALIGNMENT];
-      coef[1] = 1.0;
-      part[2] = use[lev ? MG_IRR_COMP_CROSSLEVEL : MG_IRR_COMP_GAUGE];
-      coef[2] = lev ? (right ? -rs->half_gauge : rs->half_gauge) : (right ? 0.5 : -0.5);
+      int c1 = lev ? MG_IRR_COMP_VERTICAL : MG_IRR_COMP_ALIGNMENT;
+      int c2 = lev ? MG_IRR_COMP_CROSSLEVEL : MG_IRR_COMP_GAUGE;
+      part[1] = use[c1];
+      coef[1] = scale[c1];
+      part[2] = use[c2];
+      coef[2] = (lev ? (right ? -rs->half_gauge : rs->half_gauge) : (right ? 0.5 : -0.5)) * scale[c2];
       if (rs->coherent) coef[2] = 0.0; /* right rail = left rail */
       np = 3;
     } else {
       part[0] = zg;
       coef[0] = 1.0;
-      part[1] = use[rs->coherent ? (lv & ~1) : lv];
-      coef[1] = 1.0;
+      int c1 = rs->coherent ? (lv & ~1) : lv;
+      part[1] = use[c1];
+      coef[1] = scale[c1];
       np = 2;
     }
     mgIrregularity* r = mg_irr_combine(np, part, coef, msg, sizeof(msg));
@@ -129,6 +135,8 @@ int mg_irr_rails_create(const mgIrrRailSpec* rs, mgIrrRails* out, char* err, siz
       mgIrrDiscrete dp = *d, ds = *d;
       dp.stator_length = 0;
       ds.span = 0;
+      dp.pillar_sigma /= rs->factor; /* the factor divides every irregularity */
+      ds.stator_tol /= rs->factor;
       uint64_t base = 0x1000u + 4u * (uint64_t)rs->line;
       mgIrregularity* a = mg_irr_add_discrete(out->level[lv], &dp, rs->seed, base, msg, sizeof(msg));
       mgIrregularity* b = NULL;

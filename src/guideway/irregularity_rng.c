@@ -9,6 +9,12 @@
 
 #include "guideway/irregularity_internal.h"
 
+/* bytes identical on every machine: no fused multiply-add contraction
+ * (GCC in ISO C mode does not contract; clang needs the pragma) */
+#if defined(__clang__)
+#pragma STDC FP_CONTRACT OFF
+#endif
+
 static uint64_t splitmix64(uint64_t* x) {
   uint64_t z = (*x += 0x9E3779B97F4A7C15ull);
   z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;

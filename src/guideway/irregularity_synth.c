@@ -9,6 +9,12 @@
 
 #include "guideway/irregularity_internal.h"
 
+/* bytes identical on every machine: no fused multiply-add contraction
+ * (GCC in ISO C mode does not contract; clang needs the pragma) */
+#if defined(__clang__)
+#pragma STDC FP_CONTRACT OFF
+#endif
+
 #define TWO_PI 6.283185307179586476925
 #define BLOCK 512 /* nodes per block of the harmonic kernel (three buffers fit L1) */
 #define LANES 8   /* independent rotation chains per harmonic */

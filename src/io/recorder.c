@@ -206,6 +206,24 @@ int mg_recorder_close(mgRecorder* r, int status, const char* msg, const mgSimSta
           st->nonlin_iters, st->nonlin_fails, st->roots);
   json_num(f, st->last_step);
   fprintf(f, "}");
+  if (st->cpl_steps > 0) {
+    fprintf(f,
+            ",\n  \"coupling\": {\"method\": \"partitioned\", \"vehicle_integrator\": \"%s\", "
+            "\"steps\": %ld, \"iterations\": %ld, \"iterations_per_step\": ",
+            m->spec->solver.vehicle_integrator == MG_VEHINT_PIM ? "pim" : "cvode", st->cpl_steps,
+            st->cpl_iters);
+    json_num(f, (double)st->cpl_iters / (double)st->cpl_steps);
+    fprintf(f, ", \"iterations_max\": %d, \"residual_max_m\": ", st->cpl_iters_max);
+    json_num(f, st->cpl_res_max);
+    fprintf(f, ", \"nonconverged_steps\": %ld, \"wall_vehicle_s\": ", st->cpl_nonconv);
+    json_num(f, st->cpl_t_vehicle);
+    fprintf(f, ", \"wall_structure_s\": ");
+    json_num(f, st->cpl_t_structure);
+    fprintf(f, ", \"pim_blocks\": %d, \"pim_distinct\": %d}", st->cpl_pim_blocks,
+            st->cpl_pim_distinct);
+  } else if (m->st) {
+    fprintf(f, ",\n  \"coupling\": {\"method\": \"monolithic\", \"structure_dof\": %d}", m->nsd);
+  }
   if (r->extra && r->extra[0]) fprintf(f, ",\n  %s", r->extra);
   fprintf(f, ",\n  \"channels\": {");
   for (int i = 0; i < r->n; i++) {

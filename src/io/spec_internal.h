@@ -40,6 +40,7 @@ typedef struct mgLoad {
   int main;                 /* 1 while loading the main file */
   char prefix[MG_NAME_MAX]; /* prepended to element names and body references */
   double offset[3];         /* m, added to body positions and vehicle-frame points */
+  int inc_vehicle;          /* vehicle of the bodies of an include (-1: default) */
   int depth;                /* include depth (0: main file) */
   char* stack[MG_INCLUDE_DEPTH_MAX + 2];            /* canonical paths of the open files */
   const char* stack_name[MG_INCLUDE_DEPTH_MAX + 2]; /* their names as opened */

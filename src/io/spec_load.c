@@ -14,8 +14,8 @@
 static const char* const top_keys[] = {"parameters", "include",  "bodies",      "connections",
                                        "magnets",    "contacts", "vehicles",    "track",
                                        "scenario",   "solver",   "description", NULL};
-static const char* const include_keys[] = {"file",       "prefix", "offset",
-                                           "parameters", "repeat", NULL};
+static const char* const include_keys[] = {"file",   "prefix",  "offset", "parameters",
+                                           "repeat", "vehicle", NULL};
 
 static char* xstrdup(const char* s) {
   size_t n = strlen(s) + 1;
@@ -172,7 +172,7 @@ int mg_load_include(mgLoad* L, mgYNode* e, int index) {
   double off[3] = {0, 0, 0};
   const mgYNode* fn = e;
   mgParamOverride* ov = NULL;
-  int nov = 0, rc = -1;
+  int nov = 0, rc = -1, incveh = L->inc_vehicle;
   if (e->kind == MG_YSCALAR) {
     snprintf(file, sizeof(file), "%s", e->str);
   } else {
@@ -189,6 +189,17 @@ int mg_load_include(mgLoad* L, mgYNode* e, int index) {
       if (mg_load_name_node(L, pn, "prefix", 0, pre)) return -1;
     }
     if (mg_load_vec3(L, e, "offset", NULL, 0, "include", off)) return -1;
+    /* vehicle of the included bodies (e.g. the cars of a train) */
+    mgYNode* vn = mg_ymap_get(e, "vehicle");
+    if (vn) {
+      char vname[MG_NAME_MAX];
+      if (mg_load_name_node(L, vn, "vehicle", 0, vname)) return -1;
+      int k = -1;
+      for (int i = 0; i < L->spec->nvehicle; i++)
+        if (strcmp(L->spec->vehicle[i].name, vname) == 0) k = i;
+      if (k < 0) return mg_yerr(vn, "vehicle", L->err, MG_LOAD_ERRSZ, "unknown vehicle '%s'", vname);
+      incveh = k;
+    }
     mgYNode* pm = mg_ymap_get(e, "parameters");
     if (pm) {
       if (mg_load_want_map(L, pm, "parameters")) return -1;
@@ -227,7 +238,10 @@ int mg_load_include(mgLoad* L, mgYNode* e, int index) {
   }
   strcat(L->prefix, pre);
   for (int i = 0; i < 3; i++) L->offset[i] += off[i];
+  int oldveh = L->inc_vehicle;
+  L->inc_vehicle = incveh;
   rc = load_file(L, path, ov, nov, fn);
+  L->inc_vehicle = oldveh;
   memcpy(L->prefix, oldpre, sizeof(oldpre));
   memcpy(L->offset, oldoff, sizeof(oldoff));
 done:
@@ -274,6 +288,7 @@ mgSpec* mg_spec_load(const char* path, int nset, const char* const* set, char* e
   mgLoad L;
   memset(&L, 0, sizeof(L));
   L.err = ebuf;
+  L.inc_vehicle = -1;
   mgSpec* spec = calloc(1, sizeof(*spec));
   mgParamOverride* ov = nset > 0 ? calloc((size_t)nset, sizeof(*ov)) : NULL;
   char** buf = nset > 0 ? calloc((size_t)nset, sizeof(char*)) : NULL;

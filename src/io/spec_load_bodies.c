@@ -90,7 +90,7 @@ int mg_load_body(mgLoad* L, mgYNode* m, int index) {
   for (int i = 0; i < 3; i++) b->pos[i] += L->offset[i];
   /* vehicle reference (default: the first vehicle) */
   mgYNode* vn = mg_ymap_get(m, "vehicle");
-  b->vehicle = 0;
+  b->vehicle = L->inc_vehicle >= 0 ? L->inc_vehicle : 0;
   if (vn) {
     char vname[MG_NAME_MAX];
     if (mg_load_name_node(L, vn, "vehicle", 0, vname)) return -1;

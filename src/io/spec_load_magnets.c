@@ -12,10 +12,10 @@
 #define M_PI 3.14159265358979323846
 #endif
 
-static const char* const mag_keys[] = {"name",        "model",  "body",          "point", "points",
-                                       "point_names", "axis",   "lateral",       "cant",  "S0",
-                                       "F0",          "length", "lateral_shift", "line",  "enabled",
-                                       "rail",        "accel",  "sensor",        "repeat", NULL};
+static const char* const mag_keys[] = {
+    "name",  "model",  "body",   "point",  "points",        "point_names", "axis",    "lateral",
+    "cant",  "S0",     "F0",     "length", "lateral_shift", "line",        "enabled", "rail",
+    "accel", "sensor", "repeat", NULL};
 #define NMAGKEYS ((int)(sizeof(mag_keys) / sizeof(mag_keys[0])) - 1)
 
 static const char* const accel_names[] = {"ideal", "sensor", NULL};

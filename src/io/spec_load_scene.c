@@ -171,10 +171,12 @@ int mg_load_vehicle(mgLoad* L, mgYNode* m, int index) {
 
 /* ---- solver */
 
-static const char* const solver_keys[] = {
-    "method",   "linear_solver",      "rtol", "atol",         "max_step",       "init_step",
-    "max_steps", "coupling",          "vehicle_integrator",   "dt",             "coupling_tol",
-    "coupling_maxit", "relaxation",   "omega",                "on_noconverge",  NULL};
+static const char* const solver_keys[] = {"method",     "linear_solver", "rtol",
+                                          "atol",       "max_step",      "init_step",
+                                          "max_steps",  "coupling",      "vehicle_integrator",
+                                          "dt",         "coupling_tol",  "coupling_maxit",
+                                          "relaxation", "omega",         "on_noconverge",
+                                          NULL};
 static const char* const methods[] = {"bdf", "adams", NULL};
 static const char* const linsols[] = {"dense", "band", NULL};
 static const char* const couplings[] = {"monolithic", "partitioned", NULL};
@@ -225,8 +227,8 @@ int mg_load_solver(mgLoad* L, mgYNode* node) {
       mg_load_num(L, node, "dt", SOLVER_DT, MG_LD_POSITIVE, "solver", &so->dt) ||
       mg_load_num(L, node, "coupling_tol", SOLVER_COUPLING_TOL, MG_LD_POSITIVE, "solver",
                   &so->coupling_tol) ||
-      mg_load_num(L, node, "coupling_maxit", SOLVER_COUPLING_MAXIT,
-                  MG_LD_POSITIVE | MG_LD_INTEGER, "solver", &mi) ||
+      mg_load_num(L, node, "coupling_maxit", SOLVER_COUPLING_MAXIT, MG_LD_POSITIVE | MG_LD_INTEGER,
+                  "solver", &mi) ||
       mg_load_enum(L, node, "relaxation", relaxations, MG_RELAX_AITKEN, &so->relaxation) ||
       mg_load_num(L, node, "omega", SOLVER_OMEGA, 0, "solver", &so->omega) ||
       mg_load_enum(L, node, "on_noconverge", noconverge, 0, &so->coupling_warn))

@@ -49,6 +49,40 @@ static int rhs(sunrealtype t, N_Vector y, N_Vector ydot, void* user) {
   return r > 0 ? 1 : r < 0 ? -1 : 0;
 }
 
+/* Jacobian by forward differences with a per-state scale: CVODE's own
+ * difference quotients take increments from |y| and |f|, which vanish at an
+ * exact equilibrium (every state and derivative zero) */
+static int jac(sunrealtype t, N_Vector y, N_Vector fy, SUNMatrix J, void* user, N_Vector t1,
+               N_Vector t2, N_Vector t3) {
+  (void)t2;
+  (void)t3;
+  Solver* s = user;
+  const mgModel* m = s->m;
+  int n = m->nx;
+  double* x = N_VGetArrayPointer(y);
+  const double* f0 = N_VGetArrayPointer(fy);
+  double* f1 = N_VGetArrayPointer(t1);
+  int band = SUNMatGetID(J) == SUNMATRIX_BAND;
+  long mu = band ? SM_UBAND_B(J) : n, ml = band ? SM_LBAND_B(J) : n;
+  for (int j = 0; j < n; j++) {
+    double xj = x[j], sc = fmax(fabs(xj), fmax(fabs(m->x0[j]), 1e-3));
+    double h = 1.4901161193847656e-08 * sc;
+    x[j] = xj + h;
+    h = x[j] - xj;
+    int r = mg_eval(m, s->d, t, x, f1);
+    x[j] = xj;
+    if (r) return r > 0 ? 1 : -1;
+    if (band) {
+      long i0 = j - mu < 0 ? 0 : j - mu, i1 = j + ml > n - 1 ? n - 1 : j + ml;
+      for (long i = i0; i <= i1; i++) SM_ELEMENT_B(J, i, j) = (f1[i] - f0[i]) / h;
+    } else {
+      double* col = SM_COLUMN_D(J, j);
+      for (int i = 0; i < n; i++) col[i] = (f1[i] - f0[i]) / h;
+    }
+  }
+  return 0;
+}
+
 /* gap of every enabled magnet point from the positions alone */
 static int roots(sunrealtype t, N_Vector y, sunrealtype* g, void* user) {
   (void)t;
@@ -147,6 +181,7 @@ int mg_cvode_setup(const mgModel* m, mgData* d, double t0, char* msg, size_t msg
   }
   if (!s->LS) return MG_ERR_MEMORY;
   if (CVodeSetLinearSolver(s->mem, s->LS, s->A) != CV_SUCCESS) goto cvfail;
+  if (CVodeSetJacFn(s->mem, jac) != CV_SUCCESS) goto cvfail;
   if (so->max_step > 0) CVodeSetMaxStep(s->mem, so->max_step);
   if (so->init_step > 0) CVodeSetInitStep(s->mem, so->init_step);
   CVodeSetMaxNumSteps(s->mem, so->max_steps > 0 ? so->max_steps : 100000);

@@ -82,7 +82,10 @@ int mg_newmark_create(const mgBandSystem* sys, double dt, const mgNewmarkOptions
     return MG_ERR_INPUT;
   }
   mgNewmark* nm = calloc(1, sizeof(*nm));
-  if (!nm) return MG_ERR_MEMORY;
+  if (!nm) {
+    if (err) snprintf(err, errsz, "newmark: out of memory (workspace)");
+    return MG_ERR_MEMORY;
+  }
   int n = sys->n;
   size_t nb = (size_t)sys->ldab * (size_t)n;
   nm->sys = *sys;
@@ -93,6 +96,7 @@ int mg_newmark_create(const mgBandSystem* sys, double dt, const mgNewmarkOptions
   nm->mfac = malloc(nb * sizeof(double));
   nm->buf = nm->Y = calloc(10 * (size_t)n, sizeof(double));
   if (!nm->keff || !nm->mfac || !nm->buf) {
+    if (err) snprintf(err, errsz, "newmark: out of memory (n = %d, kd = %d)", n, sys->kd);
     mg_newmark_free(nm);
     return MG_ERR_MEMORY;
   }

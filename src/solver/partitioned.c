@@ -340,8 +340,9 @@ int mg_simulate_partitioned(const mgModel* m, mgData* d, const mgSimOptions* opt
              1.0 / opt->rate);
     return MG_ERR_INPUT;
   }
-  int pim = so->vehicle_integrator == MG_VEHINT_PIM;
-  if (pim) {
+  /* a vehicle without states (a moving load) needs no integrator */
+  int pim = so->vehicle_integrator == MG_VEHINT_PIM || n == 0;
+  if (pim && n > 0) {
     int r = lti_check(m, msg, msgsz);
     if (r) return r;
   }
@@ -403,6 +404,8 @@ int mg_simulate_partitioned(const mgModel* m, mgData* d, const mgSimOptions* opt
   if (out && out(m, d, ctx)) status = MG_ERR_INTERRUPT;
   stats->samples = 1;
 
+  mgSimStats acc;
+  memset(&acc, 0, sizeof(acc));
   long step = 0;
   long nsteps = lround((opt->t1 - opt->t0) / dt);
   double omega = so->omega > 0 ? so->omega : 1.0;
@@ -448,6 +451,18 @@ int mg_simulate_partitioned(const mgModel* m, mgData* d, const mgSimOptions* opt
         }
         memcpy(d->x, y, (size_t)n * sizeof(double));
         cv->u0 = cv->u1 = NULL;
+        /* CVodeReInit resets the counters: accumulate them per step */
+        mgSimStats one;
+        memset(&one, 0, sizeof(one));
+        mg_cvode_stats(cv, &one, t1);
+        acc.steps += one.steps;
+        acc.rhs_evals += one.rhs_evals;
+        acc.jac_evals += one.jac_evals;
+        acc.lin_setups += one.lin_setups;
+        acc.err_fails += one.err_fails;
+        acc.nonlin_iters += one.nonlin_iters;
+        acc.nonlin_fails += one.nonlin_fails;
+        acc.last_step = one.last_step;
       }
       stats->cpl_t_vehicle += now_s() - tv;
       /* magnet forces at t_n+1 on the structure, Newmark trial */
@@ -544,7 +559,14 @@ int mg_simulate_partitioned(const mgModel* m, mgData* d, const mgSimOptions* opt
       status = MG_STOP_KINETIC;
     }
   }
-  if (cv) mg_cvode_stats(cv, stats, t);
+  stats->steps = acc.steps;
+  stats->rhs_evals = acc.rhs_evals;
+  stats->jac_evals = acc.jac_evals;
+  stats->lin_setups = acc.lin_setups;
+  stats->err_fails = acc.err_fails;
+  stats->nonlin_iters = acc.nonlin_iters;
+  stats->nonlin_fails = acc.nonlin_fails;
+  stats->last_step = pim ? dt : acc.last_step;
   stats->t_end = t;
   d->t = t;
   d->u_in = NULL;

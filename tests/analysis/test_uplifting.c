@@ -11,9 +11,9 @@
  * gains the model's (Us = 4000, Uv = 1000, Ua = 2). The linear analysis of the
  * levitated bogie (skids off the track) must show them stable with margin; the
  * margins (least-damped non-zero eigenvalue, kv / kv*, ks - 1) are printed.
- * With U0 = 0 and Uis = 0 the equilibrium comes from integration at v = 0
- * (MG_EQ_AUTO): Newton cannot converge there because it also asks the unused
- * gap integral to be stationary (S = S0), which that equilibrium violates.
+ * The Newton equilibrium of mg_equilibrium (a second, independent method) must
+ * give the same levitation gaps; with U0 = 0 and Uis = 0 the unused gap
+ * integral drifts (dS != 0) there, and Newton leaves its equation out.
  * Each run lasts 60 s (the least-damped mode has time constant ~2.6 s); the
  * end state is checked to be at rest (kinetic energy, accelerations). */
 #include <math.h>
@@ -47,7 +47,7 @@ static int channel(const mgModel* m, const char* name) {
 static const char* GAINS[] = {"Ul_s=4000", "Ul_v=800", "Ul_a=4"};
 
 /* linear analysis of the levitated bogie with the given extra settings */
-static void margins(const char* label, int nextra, const char** extra) {
+static void margins(const char* label, int nextra, const char** extra, double gap_ref) {
   const char* set[NSET_MAX];
   int n = 0;
   for (int i = 0; i < 3; i++) set[n++] = GAINS[i];
@@ -66,11 +66,15 @@ static void margins(const char* label, int nextra, const char** extra) {
   double* wi = malloc((size_t)nx * sizeof(double));
   double* w = malloc(mg_eig_work_size(nx) * sizeof(double));
   mgEquilibriumInfo info;
-  int ok = mg_equilibrium(m, d, MG_EQ_AUTO, &info, msg, sizeof(msg)) == MG_OK &&
+  int ok = mg_equilibrium(m, d, MG_EQ_NEWTON, &info, msg, sizeof(msg)) == MG_OK &&
            mg_linearize(m, d, A) == MG_OK && mg_eig(nx, A, wr, wi, NULL, w) == MG_OK;
   snprintf(what, sizeof(what), "%s: equilibrium, linearisation, eigenvalues", label);
   check_true(what, ok);
-  printf("%s: equilibrium by %s\n", label, info.method == MG_EQ_NEWTON ? "Newton" : "integration");
+  double gap = NAN;
+  for (int k = 0; k < m->nchan; k++)
+    if (!strcmp(m->chan[k].name, "LMagnet_L1.gap")) gap = mg_channel_value(m, d, k);
+  snprintf(what, sizeof(what), "%s: Newton equilibrium gap of LMagnet_L1", label);
+  check_rel(what, gap, gap_ref, 1e-9);
   /* the free x coordinate, unused gap integrals and (Uis > 0) the warping
    * combination of the four levitation integrators give exact zeros */
   double mx = -INFINITY, mxi = 0;
@@ -174,10 +178,6 @@ int main(void) {
   const char* nominal[] = {"Ul_0=R_l*s0_l*sqrt(Fz0/kappa_l)", "Ul_is=0"};
   const char* nou0[] = {"Ul_0=0", "Ul_is=0"};
   const char* integ[] = {"Ul_0=0", "Ul_is=2000"};
-  margins("U0 nominal, Uis = 0", 2, nominal);
-  margins("U0 = 0, Uis = 0", 2, nou0);
-  margins("U0 = 0, Uis = 2000", 2, integ);
-
   char err[1024];
   mgModel* m = mg_model_load(MODEL, 0, NULL, err, sizeof(err));
   if (!m) return 1;
@@ -186,6 +186,10 @@ int main(void) {
   mg_model_free(m);
   double Us = 4000;
   double Sb = Us * S0 / (Us - R * sqrt(F0 / kap)); /* R I = Us dS, kappa (I/S)^2 = F0 */
+  margins("U0 nominal, Uis = 0", 2, nominal, S0);
+  margins("U0 = 0, Uis = 0", 2, nou0, Sb);
+  margins("U0 = 0, Uis = 2000", 2, integ, S0);
+
   check_rel("closed form S = Us S0 / (Us - R sqrt(F0/kappa)) vs the quoted 13.181 mm", Sb,
             0.013181, 1e-4);
 

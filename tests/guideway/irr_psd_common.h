@@ -32,7 +32,7 @@ static double band_check(const char* name, const mgIrrSpec* s, const mgIrregular
   const double* tab = mg_irr_table(r);
   double* z = malloc((size_t)n * sizeof(double));
   for (int j = 0; j < n; j++) z[j] = tab[3 * j];
-  int nseg = 16384;
+  int nseg = 16384; /* 4096 m segments, 8 with 50 % overlap (dOmega 1.5e-3 rad/m) */
   int nc = nseg / 2 + 1;
   double* om = malloc((size_t)nc * sizeof(double));
   double* S = malloc((size_t)nc * sizeof(double));
@@ -73,7 +73,7 @@ static void run_model(const char* name, int model, int method) {
   mg_irr_spec_default(&s);
   mg_irr_psd_default(&s.psd, model);
   s.length = 20000;
-  s.dx = 0.2;
+  s.dx = 0.25;
   s.seed = 20251213;
   s.method = method;
   if (model == MG_IRR_SHANGHAI) {

@@ -299,6 +299,24 @@ static void test_csv(void) {
   check_abs("csv round trip: value at a node (m)", p[0], o[0], 1e-17);
   check_abs("csv round trip: spline between nodes (m, lambda_min = 20 dx)", em, 0, 2e-6 * sqrt(var_of(r)) + 1e-9);
   check_abs("csv round trip: spline slope (rel. rms)", sqrt(es / ns), 0, 5e-3);
+  /* a measured level in a rail set, divided by the factor (seed 004 Fig. 29.43) */
+  mgIrrRailSpec rs;
+  mg_irr_rails_default(&rs);
+  rs.combine = 0;
+  rs.factor = 1.6;
+  rs.length = 300;
+  rs.src[MG_IRR_LEV_LEFT].kind = MG_IRR_SRC_CSV;
+  snprintf(rs.src[MG_IRR_LEV_LEFT].path, sizeof(rs.src[0].path), "irr_roundtrip.csv");
+  mgIrrRails rails;
+  if (check_true("rail set from a CSV level", mg_irr_rails_create(&rs, &rails, err, sizeof(err)) == 0)) {
+    mg_irr_eval(rails.level[MG_IRR_LEV_LEFT], 200.0, p);
+    check_rel("CSV level divided by the factor", p[0], o[0] / 1.6, 1e-14);
+    mg_irr_eval(rails.level[MG_IRR_GUI_RIGHT], 200.0, p);
+    check_abs("absent level is zero", p[0], 0, 0);
+    mg_irr_rails_free(&rails);
+  } else {
+    printf("  %s\n", err);
+  }
   mg_irr_free(r);
   mg_irr_free(q);
 }

@@ -131,6 +131,9 @@ static const Case cases[] = {
      "(set line in lines[].irregularities instead)"},
     {"track_irr_param.yaml",
      "track_irr_param.yaml:5:13: length: undefined parameter 'lenght' in '2*lenght'"},
+    {"track_irr_map.yaml", "track_irr_map.yaml:2:19: irregularities: expected a map, got a scalar"},
+    {"line_irr_second.yaml",
+     "line_irr_second.yaml:9:9: dx: must be < lambda_min/2 = 0.5 of vertical"},
     {"missing.yaml", "missing.yaml: cannot open file"},
 };
 

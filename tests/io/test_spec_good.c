@@ -326,7 +326,8 @@ static void test_vehicles(void) {
 static void check_coupling_defaults(const char* what, const mgSpecSolver* so) {
   char w[160];
   snprintf(w, sizeof(w), "%s: coupling defaults (monolithic, cvode, aitken, stop)", what);
-  check_true(w, so->coupling == MG_COUPLING_MONOLITHIC && so->vehicle_integrator == MG_VEHINT_CVODE &&
+  check_true(w, so->coupling == MG_COUPLING_MONOLITHIC &&
+                    so->vehicle_integrator == MG_VEHINT_CVODE &&
                     so->relaxation == MG_RELAX_AITKEN && so->coupling_warn == 0 &&
                     so->coupling_maxit == 20);
   snprintf(w, sizeof(w), "%s: dt default", what);
@@ -343,9 +344,9 @@ static void test_defaults(void) {
     check_coupling_defaults("train.yaml", &s->solver);
     check_true("rigid track by default", s->track.type == MG_TRACK_RIGID && !s->track.structure);
     check_true("no irregularities by default", !s->track.line[0].irr && !s->track.line[1].irr);
-    check_true("newmark defaults without a structure",
-               s->track.newmark_gamma == 0.5 && s->track.newmark_beta == 0.25 &&
-                   s->track.newmark_allow_unstable == 0);
+    check_true("newmark defaults without a structure", s->track.newmark_gamma == 0.5 &&
+                                                           s->track.newmark_beta == 0.25 &&
+                                                           s->track.newmark_allow_unstable == 0);
     check_true("magnet rail default auto", s->mag[0].rail == MG_RAIL_AUTO);
     mg_spec_free(s);
   }
@@ -390,8 +391,9 @@ static void test_flexible_modal(void) {
       mg_struct_free(cs);
     }
   }
-  check_true("structure_loc at the structure map (line 13)",
-             tr->structure_loc.line == 13 && strstr(tr->structure_loc.file, "flexible_modal.yaml"));
+  check_true("structure_loc at the structure map (line 14, column 5)",
+             tr->structure_loc.line == 14 && tr->structure_loc.col == 5 &&
+                 strstr(tr->structure_loc.file, "flexible_modal.yaml"));
   check_rel("structure_origin = x_s", tr->structure_origin, -0.5 * L1, 1e-15);
   check_rel("newmark gamma from the structure", tr->newmark_gamma, 0.6, 0);
   check_rel("newmark beta from the structure", tr->newmark_beta, 0.31, 0);
@@ -412,7 +414,10 @@ static void test_flexible_modal(void) {
                ir->src[0].spec.psd.model == MG_IRR_FRYBA_VERTICAL &&
                    ir->src[2].spec.psd.model == MG_IRR_FRYBA_ALIGNMENT);
   }
-  check_coupling_defaults("flexible_modal.yaml", &s->solver);
+  check_coupling_defaults("flexible_modal.yaml (included solver ignored)", &s->solver);
+  check_true("included part loaded, its track ignored",
+             mg_spec_body_find(s, "p.probe") >= 0 && st && !strcmp(st->name, "viaduct") &&
+                 tr->nline == 1 && ir && ir->seed == 20261213u);
   check_rel("scenario x0 = x_s", s->vehicle[0].x0, -0.5 * L1, 1e-15);
   mg_spec_free(s);
 }
@@ -434,9 +439,9 @@ static void test_flexible_fe(void) {
     check_rel("Iz = 7.5 Iy0", st->sec[0].Iz, 7.5 * Iy, 1e-15);
     check_rel("G = E/(2(1 + nu))", st->sec[0].G, E / 2.4, 1e-15);
     check_rel("mass_extra", st->sec[0].mass_extra, 3.4e3, 0);
-    check_true("supports auto: 3 (pinned + 2 rollers)",
-               st->nsup == 3 && st->sup[0].fix == MG_SUPPORT_PINNED &&
-                   st->sup[2].fix == MG_SUPPORT_ROLLER);
+    check_true("supports auto: 3 (pinned + 2 rollers)", st->nsup == 3 &&
+                                                            st->sup[0].fix == MG_SUPPORT_PINNED &&
+                                                            st->sup[2].fix == MG_SUPPORT_ROLLER);
     check_rel("support 3 at 2.5 Ls", st->sup[2].x, 2.5 * Ls, 1e-15);
     check_rel("damping zeta 2", st->damping.zeta[1], 0.035, 0);
     check_rel("damping freq 2", st->damping.freq[1], 11.75, 0);
@@ -512,7 +517,9 @@ static void test_validation_models(void) {
                       s->mag[0].param[mg_magnet_param_index(s->mag[0].type, "kp")] == 0 &&
                       s->mag[0].param[mg_magnet_param_index(s->mag[0].type, "cp")] == 0);
     snprintf(w, sizeof(w), "%s: force point at chainage 0 at t = 0", files[i]);
-    check_abs(w, s->vehicle[0].x0 + s->body[0].pos[0] + s->mag[0].point[0] - s->track.structure_origin, 0, 0);
+    check_abs(w,
+              s->vehicle[0].x0 + s->body[0].pos[0] + s->mag[0].point[0] - s->track.structure_origin,
+              0, 0);
     snprintf(w, sizeof(w), "%s: monolithic, rate >= 2000 Hz", files[i]);
     check_true(w, s->solver.coupling == MG_COUPLING_MONOLITHIC && s->scenario.rate >= 2000);
     mg_spec_free(s);

@@ -6,7 +6,9 @@
  *      integral state (Uis = 0: not fed back) adds one exact zero eigenvalue;
  *   2. the root locus over Uv (library root-locus functions, a builder that
  *      reloads the model with --set Uv=...) crosses into the right half-plane
- *      at Uv* = U0 T kv* / S0 within 0.1 %. */
+ *      at Uv* = U0 T kv* / S0 within 0.1 %;
+ *   3. with U0 = 0 (Uis = 0) the Newton equilibrium is at
+ *      S = Us S0 / (Us - R sqrt(F0/kappa)) although the gap integral drifts. */
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -109,7 +111,30 @@ static void compare_roots(double uv) {
   mg_model_free(m);
 }
 
+/* Newton equilibrium with U0 = 0, Uis = 0: R I = Us dS and kappa (I/S)^2 = F0
+ * give S = Us S0 / (Us - R sqrt(F0/kappa)); the unused gap integral drifts
+ * there (dS != 0), so Newton must leave its equation out */
+static void equilibrium_u0_zero(void) {
+  const char* sets[] = {"U0=0", "Us=4000", "Uv=800"};
+  char err[1024], msg[512];
+  mgModel* m = mg_model_load(MODEL, 3, sets, err, sizeof(err));
+  if (!check_true("model with U0 = 0 loads", m != NULL)) return;
+  mgData* d = mg_data_create(m);
+  mgEquilibriumInfo info;
+  int r = mg_equilibrium(m, d, MG_EQ_NEWTON, &info, msg, sizeof(msg));
+  check_true("U0 = 0, Uis = 0: Newton equilibrium converges despite the drifting gap integral",
+             r == MG_OK);
+  if (r != MG_OK) printf("  %s\n", msg);
+  double S0 = param(m, "S0"), Us = 4000;
+  double ref = Us * S0 / (Us - param(m, "R") * sqrt(param(m, "F0") / param(m, "kappa")));
+  check_rel("U0 = 0: equilibrium gap S0 - z vs Us S0 / (Us - R sqrt(F0/kappa))", S0 - d->x[0], ref,
+            1e-9);
+  mg_data_free(d);
+  mg_model_free(m);
+}
+
 int main(void) {
+  equilibrium_u0_zero();
   /* 1. eigenvalues vs the cubic at stable, unstable and nearly critical Uv */
   compare_roots(235);
   compare_roots(220);

@@ -14,6 +14,8 @@ static const Command commands[] = {
     {"check", "validate a model; print DOF, states, mass and static loads", cmd_check},
     {"run", "simulate a model; write timeseries.csv and summary.json", cmd_run},
     {"linear", "equilibrium, linearisation, eigenvalues, root locus", cmd_linear},
+    {"irregularity", "synthesize a guideway irregularity from a PSD spec to CSV", cmd_irregularity},
+    {"psd", "Welch PSD of an irregularity CSV, with a plot against the target", cmd_psd},
     {"sweep", "parameter study: parallel runs over value lists; sweep.csv", cmd_sweep},
 };
 #define NCMD ((int)(sizeof(commands) / sizeof(commands[0])))

@@ -1,6 +1,7 @@
 # flexible track: two modal spans with expressions of parameters, the
 # structure placed by structure_origin, one line with irregularities,
-# solver without coupling keys (defaults)
+# solver without coupling keys (defaults); an included part's own track and
+# solver are ignored
 parameters:
   L1: 24.768
   L2: 1.25*L1
@@ -34,6 +35,8 @@ track:
         alignment: {model: fryba_alignment}
 scenario: {duration: 0.5, speed: {v_kmh: 250}, x0: x_s}
 solver: {rtol: 1e-7}
+include:
+  - {file: inc/span_part.yaml, prefix: "p."}
 bodies:
   - {name: car, mass: 3.2e4, inertia: [4e4, 9e5, 9e5], dof: [z, pitch]}
 magnets:

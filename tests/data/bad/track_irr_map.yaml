@@ -1,0 +1,3 @@
+track:
+  irregularities: fryba_vertical
+scenario: {duration: 1}
