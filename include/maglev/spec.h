@@ -35,6 +35,7 @@ typedef struct mgSpecBody {
   double q0[6];           /* m, rad: initial offset from the nominal state */
   double v0[6];           /* m/s, rad/s: initial velocity */
   int vehicle;            /* index into mgSpec.vehicle */
+  int group;              /* top-level include instance (a car of a train), -1: main file */
   mgSrcLoc loc;
 } mgSpecBody;
 
@@ -197,6 +198,8 @@ typedef struct mgSpec {
   mgSpecMagnet* mag;
   int ncontact;
   mgSpecContact* contact;
+  int ngroup;             /* top-level include instances (cars) */
+  char (*group_name)[MG_NAME_MAX]; /* (ngroup) their prefixes without the final '.' */
   int nvehicle;
   mgSpecVehicle* vehicle; /* at least one */
   mgSpecTrack track;

@@ -151,6 +151,9 @@ typedef struct mgStructSpec {
   mgStructLine line[MG_STRUCT_MAXLINE];
   int nout;
   mgStructOutput out[MG_STRUCT_MAXOUT];
+  // modal spans: infinite guideway by recycled spans (seed 003 Fig. 4): the
+  // spans are a ring, chainage s >= 0 maps to s mod length (0: ordinary)
+  int ring;
 } mgStructSpec;
 
 typedef struct mgStructure mgStructure;
@@ -264,6 +267,12 @@ int mg_struct_ring_sample(const mgStructure* st, int line, double s, double len,
  * instead (exact: also zeroes A). Returns
  * MG_OK or MG_ERR_INPUT (FE girders: spans are coupled, not recyclable). */
 int mg_struct_ring_reset_span(const mgStructure* st, int k, double* Y, double* V);
+
+/* 1 if the structure was compiled from a spec with ring = 1 (modal_spans). */
+int mg_struct_is_ring(const mgStructure* st);
+
+/* Number of spans of a modal_spans structure (0 for an FE girder). */
+int mg_struct_nspan(const mgStructure* st);
 
 #ifdef __cplusplus
 }

@@ -78,9 +78,14 @@ int mg_struct_compile(const mgStructSpec* spec, mgStructure** out, char* err, si
       return MG_ERR_INPUT;
     }
   }
+  if (spec->ring && spec->kind != MG_STRUCT_MODAL_SPANS) {
+    snprintf(err, errsz, "ring: only a modal_spans structure can be a ring of recycled spans");
+    return MG_ERR_INPUT;
+  }
   mgStructure* st = calloc(1, sizeof(*st));
   if (!st) return MG_ERR_MEMORY;
   st->kind = spec->kind;
+  st->ring = spec->ring != 0;
   memcpy(st->name, spec->name, sizeof(st->name));
   st->name[MG_STRUCT_NAMELEN - 1] = 0;
   st->length = length;
@@ -283,3 +288,7 @@ int mg_struct_ring_reset_span(const mgStructure* st, int k, double* Y, double* V
   }
   return MG_OK;
 }
+
+int mg_struct_is_ring(const mgStructure* st) { return st && st->ring; }
+
+int mg_struct_nspan(const mgStructure* st) { return st ? st->nspan : 0; }

@@ -45,6 +45,7 @@ struct mgStructure {
   int nout;
   mgStructOutput out[MG_STRUCT_MAXOUT];
   // modal spans
+  int ring;  // recycled spans (seed 003)
   int nspan;
   double span_x0[MG_STRUCT_MAXSPAN + 1];  // m, span start chainages (+ end)
   double span_L[MG_STRUCT_MAXSPAN];

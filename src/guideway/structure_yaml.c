@@ -165,7 +165,7 @@ int mg_struct_spec_parse(mgYNode* node, const mgParamTable* params, mgStructSpec
   static const char* const keys[] = {
       "type",         "name",           "spans",   "EI",       "mass",      "c",        "zeta",
       "modes",        "element_length", "section", "sections", "depth_law", "supports", "damping",
-      "reduce_modes", "pivot_tol",      "lines",   "outputs",  "newmark",   NULL};
+      "reduce_modes", "pivot_tol",      "lines",   "outputs",  "newmark",   "ring",     NULL};
   mg_struct_spec_default(spec);
   if (!node || node->kind != MG_YMAP)
     return mg_yerr(node, "structure", err, errsz, "expected a map");
@@ -191,7 +191,7 @@ int mg_struct_spec_parse(mgYNode* node, const mgParamTable* params, mgStructSpec
   static const char* const fe_only[] = {"element_length", "section",   "sections",
                                         "depth_law",      "supports",  "damping",
                                         "reduce_modes",   "pivot_tol", NULL};
-  static const char* const modal_only[] = {"EI", "mass", "c", "zeta", "modes", NULL};
+  static const char* const modal_only[] = {"EI", "mass", "c", "zeta", "modes", "ring", NULL};
   const char* const* other = modal ? fe_only : modal_only;
   for (int i = 0; other[i]; i++)
     if (mg_ymap_find(node, other[i]) >= 0) {
@@ -199,6 +199,12 @@ int mg_struct_spec_parse(mgYNode* node, const mgParamTable* params, mgStructSpec
       return MG_ERR_INPUT;
     }
   if (get_str(c, node, "name", spec->name, sizeof(spec->name))) return MG_ERR_INPUT;
+  mgYNode* rn = mg_ymap_get(node, "ring");
+  if (rn) {
+    if (rn->kind != MG_YSCALAR || (strcmp(rn->str, "true") && strcmp(rn->str, "false")))
+      return mg_yerr(rn, "ring", err, errsz, "expected true or false"), MG_ERR_INPUT;
+    spec->ring = strcmp(rn->str, "true") == 0;
+  }
   // span defaults (modal)
   mgStructSpan def = {0, 0, 0, 0, 0, 10};
   if (get_num(c, node, "EI", &def.EI) || get_num(c, node, "mass", &def.mass) ||

@@ -51,6 +51,7 @@ void mg_spec_free(mgSpec* spec) {
     free(spec->vehicle[i].profile_v);
   }
   free(spec->vehicle);
+  free(spec->group_name);
   for (int i = 0; spec->track.line && i < spec->track.nline; i++)
     if (spec->track.line[i].irr) {
       mg_irr_rails_spec_free(spec->track.line[i].irr);

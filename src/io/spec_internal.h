@@ -41,6 +41,7 @@ typedef struct mgLoad {
   char prefix[MG_NAME_MAX]; /* prepended to element names and body references */
   double offset[3];         /* m, added to body positions and vehicle-frame points */
   int inc_vehicle;          /* vehicle of the bodies of an include (-1: default) */
+  int inc_group;            /* group (top-level include instance) of the bodies, -1 */
   int depth;                /* include depth (0: main file) */
   char* stack[MG_INCLUDE_DEPTH_MAX + 2];            /* canonical paths of the open files */
   const char* stack_name[MG_INCLUDE_DEPTH_MAX + 2]; /* their names as opened */

@@ -238,10 +238,26 @@ int mg_load_include(mgLoad* L, mgYNode* e, int index) {
   }
   strcat(L->prefix, pre);
   for (int i = 0; i < 3; i++) L->offset[i] += off[i];
-  int oldveh = L->inc_vehicle;
+  int oldveh = L->inc_vehicle, oldgrp = L->inc_group;
   L->inc_vehicle = incveh;
+  if (L->inc_group < 0) {
+    /* a top-level include instance is a group (a car of a consist) */
+    mgSpec* sp = L->spec;
+    char (*gn)[MG_NAME_MAX] = realloc(sp->group_name, (size_t)(sp->ngroup + 1) * sizeof(*gn));
+    if (!gn) {
+      rc = mg_yerr(fn, "include", L->err, MG_LOAD_ERRSZ, "out of memory");
+      goto done;
+    }
+    sp->group_name = gn;
+    snprintf(gn[sp->ngroup], MG_NAME_MAX, "%s", L->prefix);
+    size_t gl = strlen(gn[sp->ngroup]);
+    if (gl > 0 && gn[sp->ngroup][gl - 1] == '.') gn[sp->ngroup][gl - 1] = 0;
+    if (!gn[sp->ngroup][0]) snprintf(gn[sp->ngroup], MG_NAME_MAX, "group%d", sp->ngroup + 1);
+    L->inc_group = sp->ngroup++;
+  }
   rc = load_file(L, path, ov, nov, fn);
   L->inc_vehicle = oldveh;
+  L->inc_group = oldgrp;
   memcpy(L->prefix, oldpre, sizeof(oldpre));
   memcpy(L->offset, oldoff, sizeof(oldoff));
 done:
@@ -289,6 +305,7 @@ mgSpec* mg_spec_load(const char* path, int nset, const char* const* set, char* e
   memset(&L, 0, sizeof(L));
   L.err = ebuf;
   L.inc_vehicle = -1;
+  L.inc_group = -1;
   mgSpec* spec = calloc(1, sizeof(*spec));
   mgParamOverride* ov = nset > 0 ? calloc((size_t)nset, sizeof(*ov)) : NULL;
   char** buf = nset > 0 ? calloc((size_t)nset, sizeof(char*)) : NULL;

@@ -91,6 +91,7 @@ int mg_load_body(mgLoad* L, mgYNode* m, int index) {
   /* vehicle reference (default: the first vehicle) */
   mgYNode* vn = mg_ymap_get(m, "vehicle");
   b->vehicle = L->inc_vehicle >= 0 ? L->inc_vehicle : 0;
+  b->group = L->inc_group;
   if (vn) {
     char vname[MG_NAME_MAX];
     if (mg_load_name_node(L, vn, "vehicle", 0, vname)) return -1;

@@ -9,6 +9,7 @@
 #include "maglev/recorder.h"
 #include "maglev/sim.h"
 #include "maglev/status.h"
+#include "maglev/timings.h"
 
 static void help(void) {
   printf(
@@ -100,6 +101,8 @@ int cmd_run(int argc, char** argv) {
   mg_progress_done(&ctx.prog);
   double wall = mg_cli_now() - w0;
   int rc = status >= 0 ? MG_EXIT_OK : MG_EXIT_RUN;
+  char tim[8192];
+  if (mg_timings_json(m, opt.t1, tim, sizeof(tim)) > 0) mg_recorder_set_extra(rec, tim);
   if (mg_recorder_close(rec, status, msg, &st, wall, err, sizeof(err))) {
     fprintf(stderr, "%s\n", err);
     rc = MG_EXIT_IO;
