@@ -53,6 +53,7 @@ typedef enum mgtChanKind {
   MG_CH_MAG_BEAM,     /* structure displacement at a magnet point along its axis */
   MG_CH_ST_OUT,       /* structure output point (index: out*6 + component) */
   MG_CH_VEH_S,        /* chainage of vehicle `index` */
+  MG_CH_ST_UNDER,     /* modal spans: span carrying vehicle 0 (index 0: number, 1..3: midspan z, vz, az) */
 } mgtChanKind;
 
 typedef struct mgChannel {

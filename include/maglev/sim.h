@@ -30,6 +30,7 @@ typedef struct mgSimStats {
   double cpl_t_structure; /* s, wall time in the structure solution */
   int cpl_pim_blocks;     /* PIM: independent vehicle blocks, distinct exponentials */
   int cpl_pim_distinct;
+  long ring_resets;       /* infinite guideway: spans recycled */
 } mgSimStats;
 
 /* Run options (mg_sim_options_default gives the model's scenario values). */

@@ -45,6 +45,15 @@ int mg_guideway_compile(mgModel* m, char* err, size_t errsz) {
       return -1;
     }
     m->nsd = mg_struct_ndof(m->st);
+    if (mg_struct_is_ring(m->st))
+      for (int v = 0; v < s->nvehicle; v++)
+        if (s->vehicle[v].direction < 0) {
+          snprintf(err, errsz,
+                   "structure: ring: vehicle '%s' runs against the chainage; a ring of "
+                   "recycled spans needs every vehicle running forward",
+                   s->vehicle[v].name);
+          return -1;
+        }
     for (int l = 0; l < nl; l++) {
       int k = mg_struct_line_find(m->st, tr->line[l].name);
       if (k < 0 && nl == 1 && mg_struct_nline(m->st) == 1) k = 0;
@@ -133,6 +142,139 @@ static void irr_at(const mgModel* m, int l, int lev, double s, double r[3]) {
   if (!ir || mg_irr_eval(ir, s, r)) r[0] = r[1] = r[2] = 0;
 }
 
+/* ---- infinite guideway (ring of recycled spans) ---------------------------- */
+
+static int is_ring(const mgModel* m) { return m->st && mg_struct_is_ring(m->st); }
+
+/* structure sample/load at chainage so from the origin: on a ring, so >= 0
+ * wraps (split across the seam); before the origin the guideway is rigid */
+static int gw_sample(const mgModel* m, int ls, double so, double len, const double* Y,
+                     double z[3], double y[3]) {
+  if (is_ring(m) && so - 0.5 * len >= 0) return mg_struct_ring_sample(m->st, ls, so, len, Y, z, y);
+  return mg_struct_sample(m->st, ls, so, len, Y, z, y);
+}
+
+static int gw_load(const mgModel* m, int ls, double so, double len, double Fz, double Fy,
+                   double* f) {
+  if (is_ring(m) && so - 0.5 * len >= 0) return mg_struct_ring_load(m->st, ls, so, len, Fz, Fy, f);
+  return mg_struct_load(m->st, ls, so, len, Fz, Fy, f);
+}
+
+long mg_guideway_phys_span(const mgModel* m, double so, int* k0) {
+  if (k0) *k0 = -1;
+  int n = m->st ? mg_struct_nspan(m->st) : 0;
+  double Lr = n ? mg_struct_length(m->st) : 0;
+  if (!n || !(so >= 0) || !isfinite(so)) return -1;
+  double c = 0;
+  if (is_ring(m)) {
+    c = floor(so / Lr);
+    so -= c * Lr;
+  } else if (so > Lr) {
+    return -1;
+  }
+  int k = n - 1;
+  for (int i = 1; i < n; i++) {
+    double x0;
+    mg_struct_span_info(m->st, i, NULL, NULL, &x0, NULL);
+    if (so < x0) {
+      k = i - 1;
+      break;
+    }
+  }
+  if (k0) *k0 = k;
+  return (long)c * n + k;
+}
+
+/* start and end chainage (from the origin) of physical span j */
+static void phys_span_range(const mgModel* m, long j, double* a, double* b) {
+  int n = mg_struct_nspan(m->st);
+  double x0, L, Lr = mg_struct_length(m->st);
+  mg_struct_span_info(m->st, (int)(j % n), NULL, NULL, &x0, &L);
+  *a = (double)(j / n) * Lr + x0;
+  *b = *a + L;
+}
+
+/* extent [lo, hi] (from the origin) of all magnets on structure lines at t */
+static int magnet_extent(const mgModel* m, double t, double* lo, double* hi) {
+  const mgSpec* s = m->spec;
+  double vs[64];
+  int nv = s->nvehicle < 64 ? s->nvehicle : 64;
+  for (int v = 0; v < nv; v++) {
+    double vv, va;
+    mg_vehicle_motion(&s->vehicle[v], t, &vs[v], &vv, &va);
+  }
+  *lo = INFINITY;
+  *hi = -INFINITY;
+  for (int p = 0; p < m->nmagpt; p++) {
+    const mgSpecMagnet* mg = &s->mag[m->pt_mag[p]];
+    int vi = m->pt_vehicle[p];
+    if (m->line_st[mg->line] < 0 || vi >= nv) continue;
+    double dir = s->vehicle[vi].direction < 0 ? -1.0 : 1.0;
+    double sp = vs[vi] + dir * m->pt_x[p] - s->track.structure_origin;
+    *lo = fmin(*lo, sp - 0.5 * mg->length);
+    *hi = fmax(*hi, sp + 0.5 * mg->length);
+  }
+  return *lo <= *hi;
+}
+
+void mg_ring_begin(const mgModel* m, double t, mgRing* r) {
+  memset(r, 0, sizeof(*r));
+  if (!is_ring(m)) return;
+  r->on = 1;
+  r->n = mg_struct_nspan(m->st);
+  double lo, hi;
+  if (!magnet_extent(m, t, &lo, &hi)) lo = 0;
+  for (int k = 0; k < r->n; k++) {
+    /* the first image of span k that the vehicles have not yet left */
+    long j = k;
+    double a, b;
+    phys_span_range(m, j, &a, &b);
+    while (lo >= b) {
+      j += r->n;
+      phys_span_range(m, j, &a, &b);
+    }
+    r->held[k] = j;
+  }
+}
+
+int mg_ring_update(const mgModel* m, double t, mgRing* r, int* list, char* msg, size_t msgsz) {
+  if (!r->on) return 0;
+  double lo, hi;
+  if (!magnet_extent(m, t, &lo, &hi)) return 0;
+  int cnt = 0;
+  for (int k = 0; k < r->n; k++) {
+    double a, b;
+    phys_span_range(m, r->held[k], &a, &b);
+    if (lo < b) continue; /* still (or not yet) carrying a magnet */
+    long j = r->held[k] + r->n;
+    phys_span_range(m, j, &a, &b);
+    if (hi > a) {
+      snprintf(msg, msgsz,
+               "t = %.6g s: structure ring: the vehicles reach span %ld (ring span %d) before "
+               "leaving span %ld; the ring of %d spans is too short for the train",
+               t, j, k, r->held[k], r->n);
+      return MG_ERR_INPUT;
+    }
+    r->held[k] = j;
+    r->nreset++;
+    list[cnt++] = k;
+  }
+  return cnt;
+}
+
+double mg_guideway_under(const mgModel* m, const mgData* d, int comp) {
+  int k;
+  long j = mg_guideway_phys_span(m, d->veh_s[0] - m->spec->track.structure_origin, &k);
+  if (comp == 0) return (double)j;
+  const double* Y = comp == 1 ? d->gY : comp == 2 ? d->gV : d->gA;
+  if (j < 0) return 0.0;
+  if (!Y) return NAN;
+  double x0, L, z[3];
+  mg_struct_span_info(m->st, k, NULL, NULL, &x0, &L);
+  if (mg_struct_sample(m->st, 0, x0 + 0.5 * L, 0.0, Y, z, NULL)) return NAN;
+  return -z[0]; /* structure axes (z down) to track axes (z up) */
+}
+
 void mg_guideway_inputs(const mgModel* m, mgData* d, int with_acc) {
   const mgSpec* s = m->spec;
   for (int p = 0; p < m->nmagpt; p++) {
@@ -153,14 +295,14 @@ void mg_guideway_inputs(const mgModel* m, mgData* d, int with_acc) {
         int ls = m->line_st[l];
         double so = sp - s->track.structure_origin;
         double zY[3], yY[3], zV[3], yV[3], zA[3], yA[3];
-        mg_struct_sample(m->st, ls, so, mg->length, d->gY, zY, yY);
-        mg_struct_sample(m->st, ls, so, mg->length, d->gV, zV, yV);
+        gw_sample(m, ls, so, mg->length, d->gY, zY, yY);
+        gw_sample(m, ls, so, mg->length, d->gV, zV, yV);
         wz[0] = -zY[0];
         wy[0] = -yY[0];
         wz[1] = -(zY[1] * sd + zV[0]);
         wy[1] = -(yY[1] * sd + yV[0]);
         if (with_acc && d->gA) {
-          mg_struct_sample(m->st, ls, so, mg->length, d->gA, zA, yA);
+          gw_sample(m, ls, so, mg->length, d->gA, zA, yA);
           wz[2] = -(zY[2] * sd * sd + zY[1] * sdd + 2 * sd * zV[1] + zA[0]);
           wy[2] = -(yY[2] * sd * sd + yY[1] * sdd + 2 * sd * yV[1] + yA[0]);
         }
@@ -205,8 +347,8 @@ int mg_guideway_loads(const mgModel* m, mgData* d, double* f) {
     double Fy = d->fa[p] * mg->axis[1] + d->fl[p] * mg->lateral[1];
     double Fz = d->fa[p] * mg->axis[2] + d->fl[p] * mg->lateral[2];
     /* reaction on the rail in structure axes (z down, y right) */
-    int r = mg_struct_load(m->st, m->line_st[l], d->pt_s[p] - s->track.structure_origin,
-                           mg->length, Fz, dir * Fy, f);
+    int r = gw_load(m, m->line_st[l], d->pt_s[p] - s->track.structure_origin, mg->length, Fz,
+                    dir * Fy, f);
     if (r) return r;
   }
   return 0;

@@ -5,6 +5,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "guideway/guideway_runtime.h"
 #include "maglev/model.h"
 #include "maglev/irregularity.h"
 #include "maglev/structure.h"
@@ -67,6 +68,15 @@ int mg_model_channels(mgModel* m, char* err, size_t errsz) {
         snprintf(nm, sizeof(nm), "%s.%s.%s", sn, mg_struct_output_name(m->st, k), comp[c]);
         r |= add(&l, nm, cu[c], MG_CH_ST_OUT, 6 * k + c);
       }
+    /* the span carrying vehicle 0 (guideway_runtime.c, mg_guideway_under) */
+    if (mg_struct_nspan(m->st) > 0) {
+      static const char* const uc[4] = {"span", "z", "vz", "az"};
+      static const char* const uu[4] = {"-", "m", "m/s", "m/s^2"};
+      for (int c = 0; c < 4; c++) {
+        snprintf(nm, sizeof(nm), "%s.under.%s", sn, uc[c]);
+        r |= add(&l, nm, uu[c], MG_CH_ST_UNDER, c);
+      }
+    }
   }
   for (int b = 0; b < s->nbody; b++)
     for (int kind = 0; kind < 3; kind++)
@@ -159,6 +169,7 @@ double mg_channel_value(const mgModel* m, const mgData* d, int k) {
     case MG_CH_MAG_DIRR: return d->pt_dirr[c->index];
     case MG_CH_MAG_BEAM: return d->pt_beam[c->index];
     case MG_CH_VEH_S: return d->veh_s[c->index];
+    case MG_CH_ST_UNDER: return mg_guideway_under(m, d, c->index);
     case MG_CH_ST_OUT: {
       double o[6];
       if (!d->gY || mg_struct_output_eval(m->st, c->index / 6, d->gY, d->gV, d->gA, o)) return NAN;

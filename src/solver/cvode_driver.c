@@ -13,6 +13,7 @@
 #include <sunmatrix/sunmatrix_band.h>
 #include <sunmatrix/sunmatrix_dense.h>
 
+#include "guideway/guideway_runtime.h"
 #include "maglev/sim.h"
 #include "maglev/status.h"
 #include "model/model_internal.h"
@@ -291,6 +292,11 @@ int mg_simulate(const mgModel* m, mgData* d, const mgSimOptions* opt, mgOutputFn
   k = 1;
   CVodeSetStopTime(s->mem, opt->t1);
   int status = MG_OK;
+  mgRing ring;
+  int rlist[MG_STRUCT_MAXSPAN];
+  mg_ring_begin(m, t, &ring);
+  mgSimStats racc; /* counters before the last CVodeReInit (ring) */
+  memset(&racc, 0, sizeof(racc));
   while (t < opt->t1 - 1e-12 * (1 + fabs(opt->t1))) {
     double tret = t;
     int flag = CVode(s->mem, opt->t1, s->y, &tret, CV_ONE_STEP);
@@ -365,11 +371,52 @@ int mg_simulate(const mgModel* m, mgData* d, const mgSimOptions* opt, mgOutputFn
         break;
       }
     }
+    /* infinite guideway: recycle the spans the vehicles have left (zero
+     * their modal states and restart the multistep history there) */
+    if (ring.on && m->st_x >= 0) {
+      int nr = mg_ring_update(m, t, &ring, rlist, msg, msgsz);
+      if (nr < 0) {
+        status = nr;
+        break;
+      }
+      for (int i = 0; i < nr; i++) {
+        int d0, nd;
+        mg_struct_span_info(m->st, rlist[i], &d0, &nd, NULL, NULL);
+        for (int j = d0; j < d0 + nd; j++) y[m->st_x + j] = y[m->st_x + m->nsd + j] = 0.0;
+      }
+      if (nr > 0) {
+        stats->ring_resets += nr;
+        mgSimStats one;
+        mg_cvode_stats(s, &one, t);
+        racc.steps += one.steps;
+        racc.rhs_evals += one.rhs_evals;
+        racc.jac_evals += one.jac_evals;
+        racc.lin_setups += one.lin_setups;
+        racc.err_fails += one.err_fails;
+        racc.nonlin_iters += one.nonlin_iters;
+        racc.nonlin_fails += one.nonlin_fails;
+        if (CVodeReInit(s->mem, t, s->y) != CV_SUCCESS) {
+          snprintf(msg, msgsz, "t = %.6g s: CVODE re-initialisation failed: %s", t, s->cvmsg);
+          status = MG_ERR_SOLVER;
+          break;
+        }
+        CVodeSetStopTime(s->mem, opt->t1);
+      }
+    }
   }
   if (status != MG_STOP_KINETIC) {
     memcpy(d->x, y, (size_t)n * sizeof(double));
     d->t = t;
   }
+  long resets = stats->ring_resets;
   mg_cvode_stats(s, stats, t);
+  stats->ring_resets = resets;
+  stats->steps += racc.steps;
+  stats->rhs_evals += racc.rhs_evals;
+  stats->jac_evals += racc.jac_evals;
+  stats->lin_setups += racc.lin_setups;
+  stats->err_fails += racc.err_fails;
+  stats->nonlin_iters += racc.nonlin_iters;
+  stats->nonlin_fails += racc.nonlin_fails;
   return status;
 }

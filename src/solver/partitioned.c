@@ -406,6 +406,9 @@ int mg_simulate_partitioned(const mgModel* m, mgData* d, const mgSimOptions* opt
 
   mgSimStats acc;
   memset(&acc, 0, sizeof(acc));
+  mgRing ring;
+  int rlist[MG_STRUCT_MAXSPAN];
+  mg_ring_begin(m, t, &ring);
   long step = 0;
   long nsteps = lround((opt->t1 - opt->t0) / dt);
   double omega = so->omega > 0 ? so->omega : 1.0;
@@ -527,6 +530,20 @@ int mg_simulate_partitioned(const mgModel* m, mgData* d, const mgSimOptions* opt
     step++;
     t = t1;
     stats->cpl_steps = step;
+    /* infinite guideway: recycle the spans the vehicles have left */
+    if (ring.on) {
+      int nr = mg_ring_update(m, t, &ring, rlist, msg, msgsz);
+      if (nr < 0) {
+        status = nr;
+        break;
+      }
+      for (int i = 0; i < nr; i++) {
+        int d0, nd;
+        mg_struct_span_info(m->st, rlist[i], &d0, &nd, NULL, NULL);
+        mg_newmark_zero_range(p->nm, d0, nd);
+      }
+      stats->ring_resets += nr;
+    }
     /* the state at t_n+1 with the committed structure motion */
     d->u_in = NULL;
     d->gY = mg_newmark_Y(p->nm);

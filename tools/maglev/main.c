@@ -1,5 +1,6 @@
 /* maglev: command-line interface. */
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 
 #include "commands.h"
@@ -31,7 +32,13 @@ static void usage(FILE* f) {
           "3 invalid input, 4 simulation failure (see summary.json), 5 output error.\n");
 }
 
+/* OpenBLAS: the matrices here are small; its threads only slow them down
+ * (bench/README.md). MAGLEV_BLAS_THREADS=N overrides. */
+void openblas_set_num_threads(int num_threads);
+
 int main(int argc, char** argv) {
+  const char* bt = getenv("MAGLEV_BLAS_THREADS");
+  openblas_set_num_threads(bt ? atoi(bt) : 1);
   if (argc < 2 || strcmp(argv[1], "--help") == 0 || strcmp(argv[1], "-h") == 0) {
     usage(argc < 2 ? stderr : stdout);
     return argc < 2 ? MG_EXIT_USAGE : MG_EXIT_OK;
