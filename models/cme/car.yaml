@@ -85,7 +85,10 @@ parameters:
   guide: 1               # 1: lateral guide force -ke*dy at every magnet
   # --- geometry (assumptions, CME / Chinese medium-low-speed maglev)
   L_car: 16              # m, cabin length (Table 1; informational)
-  p_mod: 2.8             # m, pitch of the 5 bogie modules (module length ~2.8 m)
+  # p_mod: outer magnets at +-(2 p_mod + x_mag2) = +-41/6 m = +-6.833 m, a
+  # magnet span of 13.667 m per car as seed 000's timings imply (sec. 5.1:
+  # 27.778 m/s x 5.286 s = 140 + 6.833 m); was 2.8 m (span 13.15 m).
+  p_mod: (41/6 - x_mag2)/2  # m, pitch of the 5 bogie modules: 2.9292 m
   b_rail: 1.0            # m, half the F-rail gauge (2.0 m): bogie and magnet y
   l_mag: 2.6             # m, magnet module length per bogie (4 magnets of l_mag/4)
   x_mag1: l_mag/8        # m, inner magnets at +-0.325 m from the bogie centre

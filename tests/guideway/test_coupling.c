@@ -209,8 +209,8 @@ int main(void) {
   const char* ch[] = {"lev.gap"};
   Trace a, b;
   mgSimStats st;
-  if (run(DAT "ems_span.yaml", 0, NULL, MG_COUPLING_MONOLITHIC, 0, 0, ch, 1, &a, &st) >= 0 &&
-      run(DAT "ems_span.yaml", 0, NULL, MG_COUPLING_PARTITIONED, MG_VEHINT_CVODE, 5e-4, ch, 1, &b,
+  if (run(VAL "ems_span.yaml", 0, NULL, MG_COUPLING_MONOLITHIC, 0, 0, ch, 1, &a, &st) >= 0 &&
+      run(VAL "ems_span.yaml", 0, NULL, MG_COUPLING_PARTITIONED, MG_VEHINT_CVODE, 5e-4, ch, 1, &b,
           &st) >= 0 &&
       a.n == b.n) {
     double dmax = 0, amp = 0, s0 = a.v[0][0];
@@ -227,6 +227,39 @@ int main(void) {
     trace_free(&b);
   } else {
     check_true("EMS runs", 0);
+  }
+  /* 4. an iteration that cannot converge in the allowed iterations: stop with
+   * the time and the residual, or continue with counted warnings */
+  {
+    char err[1024], msg[512];
+    for (int warn = 0; warn <= 1; warn++) {
+      mgSpec* s = mg_spec_load(VAL "sprung_mass_biggs.yaml", 0, NULL, err, sizeof(err));
+      if (!s) {
+        check_true("load", 0);
+        break;
+      }
+      s->solver.coupling = MG_COUPLING_PARTITIONED;
+      s->solver.coupling_maxit = 1;
+      s->solver.coupling_tol = 1e-15;
+      s->solver.coupling_warn = warn;
+      mgModel* m = mg_model_compile(s, err, sizeof(err));
+      mgData* d = mg_data_create(m);
+      mgSimOptions o = mg_sim_options_default(m);
+      mgSimStats sts;
+      int r = mg_simulate(m, d, &o, NULL, NULL, &sts, msg, sizeof(msg));
+      printf("  maxit 1, warn %d: %s: %s (%ld warned steps)\n", warn, mg_status_key(r), msg,
+             sts.cpl_nonconv);
+      if (!warn) {
+        check_true("non-converged coupling stops with not_converged", r == MG_ERR_NOCONVERGE);
+        check_true("its message names the time and the residual",
+                   strstr(msg, "t = ") && strstr(msg, "residual") && strstr(msg, "did not converge"));
+      } else {
+        check_true("with on_noconverge: warn the run completes", r == MG_OK);
+        check_true("and counts the non-converged steps", sts.cpl_nonconv == sts.cpl_steps);
+      }
+      mg_data_free(d);
+      mg_model_free(m);
+    }
   }
   return mg_check_done();
 }

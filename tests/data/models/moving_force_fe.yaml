@@ -36,5 +36,7 @@ scenario:
   speed: {v: v}
   output: ["beam.mid.z"]
 solver:
+  coupling: partitioned   # the full FE model is stiff: Newmark (monolithic: nred > 0)
+  dt: 0.00025
   rtol: 1e-8
   atol: 1e-12
