@@ -53,6 +53,7 @@ typedef enum mgtChanKind {
   MG_CH_MAG_BEAM,     /* structure displacement at a magnet point along its axis */
   MG_CH_ST_OUT,       /* structure output point (index: out*6 + component) */
   MG_CH_VEH_S,        /* chainage of vehicle `index` */
+  MG_CH_TRACK_FRAME,  /* track-frame (TSC) body quantity (index: body * MG_TF_NKIND + kind, track_frame.h) */
   MG_CH_ST_UNDER,     /* modal spans: span carrying vehicle 0 (index 0: number, 1..3: midspan z, vz, az) */
 } mgtChanKind;
 
@@ -104,6 +105,8 @@ typedef struct mgModel {
   int* pt_vehicle;        /* (nmagpt) vehicle of each magnet point */
   int *pt_lev, *pt_gui;   /* (nmagpt) irregularity level (mg_irr) seen by each point */
   double* pt_x;           /* (nmagpt) m, nominal x of each point in its vehicle frame */
+  /* designed alignment (track_frame.c): borrowed from spec->track.geometry, NULL: straight level */
+  const struct mgGeometry* geom;
   /* outputs */
   int nchan;
   mgChannel* chan;        /* (nchan) all channels */

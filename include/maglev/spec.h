@@ -86,6 +86,8 @@ typedef struct mgSpecMagnet {
   double sensor_mass;     /* kg, accelerometer proof mass */
   double sensor_freq;     /* Hz, accelerometer natural frequency */
   double sensor_zeta;     /* accelerometer damping ratio */
+  int compensate_curve;   /* 1: v^2 kappa removed from the lateral acceleration feedback (seed 004 Fig. 29.45) */
+  int compensate_gravity; /* 1: the gravity component of the sensor's roll removed (seed 004 Fig. 29.45) */
   double param[MG_MAGNET_PARAM_MAX]; /* model parameters, order of type->param */
   mgSrcLoc loc;
   mgSrcLoc param_loc[MG_MAGNET_PARAM_MAX];
@@ -129,6 +131,7 @@ typedef enum mgtTrackType { MG_TRACK_RIGID = 0, MG_TRACK_FLEXIBLE = 1 } mgtTrack
 
 struct mgIrrRailSpec;
 struct mgStructSpec;
+struct mgGeometry;
 
 typedef struct mgSpecLine {
   char name[MG_NAME_MAX];
@@ -145,8 +148,10 @@ typedef struct mgSpecTrack {
   double structure_origin;            /* m, track chainage of the structure's s = 0 */
   double newmark_gamma, newmark_beta; /* Newmark parameters (partitioned coupling) */
   int newmark_allow_unstable;
+  struct mgGeometry* geometry;        /* designed alignment (track_geometry.h, owned), NULL: straight level */
   mgSrcLoc loc;
   mgSrcLoc structure_loc;
+  mgSrcLoc geometry_loc;
 } mgSpecTrack;
 
 typedef enum mgtMethod { MG_METHOD_BDF = 0, MG_METHOD_ADAMS = 1 } mgtMethod;

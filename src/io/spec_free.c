@@ -6,6 +6,7 @@
 #include "maglev/irregularity.h"
 #include "maglev/spec.h"
 #include "maglev/structure.h"
+#include "maglev/track_geometry.h"
 
 const char* mg_load_arena_str(mgSpec* spec, const char* s) {
   mgSpecArena* a = spec->arena;
@@ -59,6 +60,7 @@ void mg_spec_free(mgSpec* spec) {
     }
   free(spec->track.line);
   free(spec->track.structure); /* an mgStructSpec owns no memory */
+  mg_geom_free(spec->track.geometry);
   for (int i = 0; i < spec->scenario.nchannel; i++) free(spec->scenario.channel[i]);
   free(spec->scenario.channel);
   mgSpecArena* a = spec->arena;

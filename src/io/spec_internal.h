@@ -148,6 +148,8 @@ int mg_load_include(mgLoad* L, mgYNode* elem, int index);    /* spec_load.c */
 
 /* ---- spec_load_track.c, spec_load_scene.c (main file only) */
 int mg_load_track(mgLoad* L, mgYNode* node); /* node NULL: defaults */
+/* `track: geometry:` (docs/track-format.md), spec_load_geometry.c; map: the track map */
+int mg_load_track_geometry(mgLoad* L, mgYNode* map);
 int mg_load_scenario(mgLoad* L, mgYNode* node, mgSpecVehicle* defveh);
 int mg_load_vehicle(mgLoad* L, mgYNode* elem, int index); /* one `vehicles:` element */
 int mg_load_solver(mgLoad* L, mgYNode* node);

@@ -12,6 +12,15 @@
 #define M_PI 3.14159265358979323846
 #endif
 
+/* Default guideway line of a magnet without `line:`: the line of its body's
+ * vehicle (a car included with `vehicle: right` runs on that vehicle's line). */
+static int default_line(const mgLoad* L, int body) {
+  const mgSpec* s = L->spec;
+  if (body < 0 || body >= s->nbody) return 0;
+  int v = s->body[body].vehicle;
+  return v >= 0 && v < s->nvehicle ? s->vehicle[v].line : 0;
+}
+
 static const char* const mag_keys[] = {
     "name",  "model",  "body",   "point",  "points",        "point_names", "axis",    "lateral",
     "cant",  "S0",     "F0",     "length", "lateral_shift", "line",        "enabled", "rail",
@@ -237,6 +246,7 @@ int mg_load_magnet(mgLoad* L, mgYNode* m, int index) {
       mg_load_num(L, m, "length", 0, MG_LD_NONNEG, ctx, &g->length) ||
       mg_load_num(L, m, "lateral_shift", 0, 0, ctx, &g->lateral_shift) ||
       mg_load_line_ref(L, m, "line", &g->line) ||
+      (!mg_ymap_get(m, "line") && (g->line = default_line(L, g->body), 0)) ||
       mg_load_enum(L, m, "rail", rail_names, MG_RAIL_AUTO, &g->rail) ||
       mg_load_bool(L, m, "enabled", 1, &g->enabled) ||
       mg_load_enum(L, m, "accel", accel_names, MG_ACCEL_IDEAL, &g->accel) ||

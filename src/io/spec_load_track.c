@@ -153,6 +153,7 @@ static const struct {
     {"structure_origin", track_structure_origin},
     {"lines", track_lines},
     {"irregularities", track_irregularities},
+    {"geometry", mg_load_track_geometry}, /* spec_load_geometry.c */
 };
 #define NTRACK ((int)(sizeof(track_handlers) / sizeof(track_handlers[0])))
 

@@ -1,0 +1,42 @@
+/* Main-file key `track: geometry:`: the designed alignment (macro profile,
+ * docs/track-format.md) given inline, or `geometry: {file: TRACK.yaml}`
+ * naming a track file with a `geometry:` section (relative to the model
+ * file, e.g. models/track/curved_track.yaml). Compiled by mg_geom_parse()
+ * into spec->track.geometry (owned by the spec). */
+#include <stdio.h>
+#include <string.h>
+
+#include "guideway/geometry_yaml.h"
+#include "io/spec_internal.h"
+#include "maglev/track_geometry.h"
+
+int mg_load_track_geometry(mgLoad* L, mgYNode* map) {
+  mgYNode* nd = mg_ymap_get(map, "geometry");
+  if (!nd) return 0;
+  mgSpecTrack* tr = &L->spec->track;
+  if (mg_load_want_map(L, nd, "geometry")) return -1;
+  mgGeometry* g = NULL;
+  mgYNode* fn = mg_ymap_get(nd, "file");
+  if (fn) {
+    if (nd->n != 1)
+      return mg_yerr(nd, "geometry", L->err, MG_LOAD_ERRSZ,
+                     "a geometry given by `file:` takes no other keys");
+    if (fn->kind != MG_YSCALAR)
+      return mg_yerr(fn, "file", L->err, MG_LOAD_ERRSZ, "expected a file name");
+    char path[2048], e[MG_LOAD_ERRSZ];
+    const char* slash = strrchr(L->file, '/');
+    if (fn->str[0] == '/' || !slash)
+      snprintf(path, sizeof(path), "%s", fn->str);
+    else
+      snprintf(path, sizeof(path), "%.*s/%s", (int)(slash - L->file), L->file, fn->str);
+    g = mg_geom_load(path, e, sizeof(e));
+    if (!g) return mg_yerr(fn, "file", L->err, MG_LOAD_ERRSZ, "%s", e);
+  } else {
+    g = mg_geom_parse(nd, L->par, L->err, MG_LOAD_ERRSZ);
+    if (!g) return -1;
+  }
+  mg_geom_free(tr->geometry);
+  tr->geometry = g;
+  tr->geometry_loc = mg_load_loc(L, nd);
+  return 0;
+}

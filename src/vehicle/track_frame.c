@@ -1,0 +1,147 @@
+/* The designed alignment in the vehicle dynamics: gravity and d'Alembert
+ * forces of the moving, curved and superelevated track frame, track-frame
+ * (TSC) body channels and accelerometer compensation (seed 004 §29.8.2,
+ * §29.8.7). Formulation and neglected terms: docs/track-format.md,
+ * "Track frame in the dynamics".
+ *
+ * Track centreline r(s) with s the horizontal chainage: r' = (cos psi,
+ * sin psi, g), r'' = (-kappa sin psi, kappa cos psi, g'), grade g = tan theta.
+ * Frame axes: e_x = r'/|r'|, e_y = cos(phi) e_y0 - sin(phi) e_z0,
+ * e_z = sin(phi) e_y0 + cos(phi) e_z0 (e_y0 horizontal left, e_z0 = e_x x e_y0).
+ * The origin moves with s' = dir v, s'' = dir a, so its acceleration
+ * A = r' s'' + r'' s'^2 has, in vehicle axes (kappa, phi, theta as seen by the
+ * vehicle: multiplied by dir),
+ *   A_x = a / cos(theta) + v^2 g' sin(theta)
+ *   A_y = v^2 (kappa cos(phi) - g' cos(theta) sin(phi))
+ *   A_z = v^2 (kappa sin(phi) + g' cos(theta) cos(phi))
+ * and gravity G = (-g sin(theta), g sin(phi) cos(theta), -g cos(phi) cos(theta)).
+ * A body of mass m gets f = m (G - A); the frame's angular acceleration gives
+ * the Euler moments M = -I omega_f' (finite parts only). */
+#include <math.h>
+#include <stdio.h>
+
+#include "vehicle/track_frame.h"
+#include "maglev/track_geometry.h"
+#include "model/model_internal.h"
+
+int mg_track_frame_compile(mgModel* m, char* err, size_t errsz) {
+  const mgSpec* s = m->spec;
+  m->geom = s->track.geometry;
+  if (!m->geom) return 0;
+  double s0, s1;
+  mg_geom_range(m->geom, &s0, &s1);
+  for (int v = 0; v < s->nvehicle; v++) {
+    const mgSpecVehicle* vh = &s->vehicle[v];
+    if (vh->x0 < s0 - 1e-9 || vh->x0 > s1 + 1e-9) {
+      const mgSrcLoc* lc = s->track.geometry_loc.file ? &s->track.geometry_loc : &vh->loc;
+      snprintf(err, errsz, "%s:%d:%d: geometry: vehicle '%s' starts at chainage %g, outside the "
+               "alignment [%g, %g]", lc->file ? lc->file : (s->file ? s->file : "model"),
+               lc->line, lc->col, vh->name, vh->x0, s0, s1);
+      return -1;
+    }
+  }
+  return 0;
+}
+
+void mg_track_frame_at(const mgModel* m, const mgData* d, int veh, double s, mgTrackFrame* tf) {
+  const mgSpec* sp = m->spec;
+  double dir = sp->vehicle[veh].direction < 0 ? -1.0 : 1.0;
+  double g = sp->scenario.gravity, v = d->veh_v[veh], a = d->veh_a[veh];
+  tf->s = s;
+  tf->v = v;
+  tf->a = a;
+  tf->kappa = tf->dkappa = tf->phi = tf->dphi = tf->theta = tf->vcurv = 0;
+  if (m->geom) {
+    mgGeomPoint p;
+    mg_geom_eval(m->geom, s, &p); /* outside: end tangents, curvature 0 */
+    /* as seen by the vehicle: odd quantities change sign with dir, their
+     * derivatives along the distance run do not */
+    tf->kappa = dir * p.curvature;
+    tf->dkappa = p.dcurvature;
+    tf->phi = dir * p.superelevation;
+    tf->dphi = p.dsuperelevation;
+    tf->theta = atan(dir * p.grade);
+    tf->vcurv = p.vcurvature;
+  }
+  double st = sin(tf->theta), ct = cos(tf->theta), sf = sin(tf->phi), cf = cos(tf->phi);
+  double v2 = v * v;
+  tf->acc[0] = a / ct + v2 * tf->vcurv * st;
+  tf->acc[1] = v2 * (tf->kappa * cf - tf->vcurv * ct * sf);
+  tf->acc[2] = v2 * (tf->kappa * sf + tf->vcurv * ct * cf);
+  tf->grav[0] = -g * st;
+  tf->grav[1] = g * sf * ct;
+  tf->grav[2] = -g * cf * ct;
+}
+
+/* chainage of body b's CG */
+static double body_chainage(const mgModel* m, const mgData* d, int b) {
+  const mgSpec* s = m->spec;
+  int vi = s->body[b].vehicle;
+  double dir = s->vehicle[vi].direction < 0 ? -1.0 : 1.0;
+  return d->veh_s[vi] + dir * s->body[b].pos[0];
+}
+
+void mg_track_frame_forces(const mgModel* m, mgData* d, double t, double* Q) {
+  (void)t;
+  const mgSpec* s = m->spec;
+  double g = s->scenario.gravity;
+  for (int b = 0; b < s->nbody; b++) {
+    const mgSpecBody* bd = &s->body[b];
+    const mgPointMap* cg = &m->body_cg[b];
+    int vi = bd->vehicle;
+    if (!m->geom) { /* straight level track: exactly the plain gravity */
+      double f[3] = {-bd->mass * d->veh_a[vi], 0, -bd->mass * g};
+      mg_map_addT(cg->P, cg->dof, f, Q);
+      continue;
+    }
+    mgTrackFrame tf;
+    mg_track_frame_at(m, d, vi, body_chainage(m, d, b), &tf);
+    double f[3];
+    for (int k = 0; k < 3; k++) f[k] = bd->mass * (tf.grav[k] - tf.acc[k]);
+    mg_map_addT(cg->P, cg->dof, f, Q);
+    /* Euler moments -I omega_f' of the frame's angular acceleration, the
+     * finite parts: omega_f = (-v phi', -v theta', v kappa) (roll, pitch,
+     * yaw, small-angle projections), d/dt = a (.) + v^2 (.)'; the Dirac
+     * parts at kinks of the superelevation and grade are neglected */
+    double ct = cos(tf.theta);
+    double mo[3] = {bd->inertia[0] * tf.a * tf.dphi,
+                    bd->inertia[1] * tf.a * tf.vcurv * ct * ct,
+                    -bd->inertia[2] * (tf.a * tf.kappa + tf.v * tf.v * tf.dkappa)};
+    mg_map_addT(cg->R, cg->dof, mo, Q);
+  }
+}
+
+double mg_track_frame_channel(const mgModel* m, const mgData* d, int body, int kind) {
+  const mgSpec* s = m->spec;
+  mgTrackFrame tf;
+  mg_track_frame_at(m, d, s->body[body].vehicle, body_chainage(m, d, body), &tf);
+  const double* ar = &d->body_a[6 * body];
+  switch (kind) {
+    case MG_TF_AY_UNCOMP: return ar[1] + tf.acc[1] - tf.grav[1];
+    case MG_TF_AY_COMP: return ar[1];
+    case MG_TF_AZ_UNCOMP: return ar[2] + tf.acc[2] - tf.grav[2] - s->scenario.gravity;
+    default: return 0;
+  }
+}
+
+double mg_track_frame_accel(const mgModel* m, const mgData* d, int p, const double* x,
+                            double acc) {
+  if (!m->geom) return acc;
+  const mgSpec* s = m->spec;
+  const mgSpecMagnet* mg = &s->mag[m->pt_mag[p]];
+  if (mg->axis[1] == 0) return acc;
+  int vi = m->pt_vehicle[p];
+  mgTrackFrame tf;
+  mg_track_frame_at(m, d, vi, d->pt_s[p], &tf);
+  double lat = 0;
+  if (!mg->compensate_curve) lat += tf.v * tf.v * tf.kappa * cos(tf.phi);
+  if (!mg->compensate_gravity) {
+    /* specific force of gravity on the sensor's lateral axis rolled by
+     * (track roll -phi) + (body roll r_x): g sin(r_x - phi) cos(theta) */
+    double r[3];
+    const mgPointMap* pm = &m->pt_map[p];
+    mg_map_apply(pm->R, pm->dof, x, r);
+    lat += s->scenario.gravity * sin(r[0] - tf.phi) * cos(tf.theta);
+  }
+  return acc + mg->axis[1] * lat;
+}
