@@ -67,6 +67,9 @@ install(TARGETS maglev EXPORT maglevTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_
 install(TARGETS maglev_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(DIRECTORY include/maglev DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 install(EXPORT maglevTargets NAMESPACE maglev:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/maglev)
+configure_file(cmake/maglevConfig.cmake.in ${CMAKE_CURRENT_BINARY_DIR}/maglevConfig.cmake @ONLY)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/maglevConfig.cmake DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/maglev)
+file(RELATIVE_PATH MAGLEV_PC_REL /p/${CMAKE_INSTALL_LIBDIR}/pkgconfig /p)
 configure_file(cmake/maglev.pc.in ${CMAKE_CURRENT_BINARY_DIR}/maglev.pc @ONLY)
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/maglev.pc DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)
 

@@ -95,28 +95,32 @@ static int run(const char* path, int vehint, double T, double t_cmp) {
     return 1;
   }
   double ns = (double)st.cpl_steps, ni = (double)st.cpl_iters;
-  printf("== partitioned, vehicle %s, %.3g s simulated (model compile %.2f s; %d structure DOF, "
-         "%d vehicle states, %d magnet points)\n",
-         name, T, tcomp, m->nsd, m->nx, m->nmagpt);
+  printf(
+      "== partitioned, vehicle %s, %.3g s simulated (model compile %.2f s; %d structure DOF, "
+      "%d vehicle states, %d magnet points)\n",
+      name, T, tcomp, m->nsd, m->nx, m->nmagpt);
   printf("  total: wall %.2f s, CPU %.2f s (CPU/wall %.2f); %ld steps, %ld samples\n", tw, tc,
          tc / tw, st.cpl_steps, out.n);
-  printf("  midspan (s = 140 m, left line) max |z| %.6g mm; at t = %g s: midspan z %.9g mm, "
-         "cabin z %.9g mm\n",
-         1e3 * out.midmax, t_cmp, 1e3 * out.mid, 1e3 * out.cab);
+  printf(
+      "  midspan (s = 140 m, left line) max |z| %.6g mm; at t = %g s: midspan z %.9g mm, "
+      "cabin z %.9g mm\n",
+      1e3 * out.midmax, t_cmp, 1e3 * out.mid, 1e3 * out.cab);
   printf("  iterations: %.3f per step, max %d, max converged residual %.3g m, non-converged %ld\n",
          ni / ns, st.cpl_iters_max, st.cpl_res_max, st.cpl_nonconv);
-  printf("  per step (wall): total %.1f us, vehicle %.1f us (%.1f us/iteration), structure %.1f us "
-         "(%.1f us/iteration), rest %.1f us\n",
-         1e6 * tw / ns, 1e6 * st.cpl_t_vehicle / ns, 1e6 * st.cpl_t_vehicle / ni,
-         1e6 * st.cpl_t_structure / ns, 1e6 * st.cpl_t_structure / ni,
-         1e6 * (tw - st.cpl_t_vehicle - st.cpl_t_structure) / ns);
+  printf(
+      "  per step (wall): total %.1f us, vehicle %.1f us (%.1f us/iteration), structure %.1f us "
+      "(%.1f us/iteration), rest %.1f us\n",
+      1e6 * tw / ns, 1e6 * st.cpl_t_vehicle / ns, 1e6 * st.cpl_t_vehicle / ni,
+      1e6 * st.cpl_t_structure / ns, 1e6 * st.cpl_t_structure / ni,
+      1e6 * (tw - st.cpl_t_vehicle - st.cpl_t_structure) / ns);
   if (vehint == MG_VEHINT_PIM)
     printf("  PIM: %d independent blocks, %d distinct exponentials\n", st.cpl_pim_blocks,
            st.cpl_pim_distinct);
   else
-    printf("  CVODE: %ld internal steps (%.2f per coupling iteration), %ld rhs evaluations, %ld "
-           "Jacobians\n",
-           st.steps, (double)st.steps / ni, st.rhs_evals, st.jac_evals);
+    printf(
+        "  CVODE: %ld internal steps (%.2f per coupling iteration), %ld rhs evaluations, %ld "
+        "Jacobians\n",
+        st.steps, (double)st.steps / ni, st.rhs_evals, st.jac_evals);
   /* micro-timings of the per-iteration pieces outside vehicle/structure */
   if (vehint == MG_VEHINT_PIM) {
     int nsd = m->nsd, nrep = 2000;
@@ -137,11 +141,13 @@ static int run(const char* path, int vehint, double T, double t_cmp) {
     a = wall();
     for (int k = 0; k < nrep; k++) mg_guideway_loads(m, d, f);
     double tld = (wall() - a) / nrep;
-    printf("  pieces: inputs sampling (40 points x Y, V, A) %.1f us, mg_eval (incl. inputs and "
-           "loads) %.1f us, structure loads %.1f us\n",
-           1e6 * tin, 1e6 * tev, 1e6 * tld);
-    printf("  per iteration the driver does 1 inputs sampling + 1 mg_eval (+ 1 sampling and 1 "
-           "mg_eval per step)\n");
+    printf(
+        "  pieces: inputs sampling (40 points x Y, V, A) %.1f us, mg_eval (incl. inputs and "
+        "loads) %.1f us, structure loads %.1f us\n",
+        1e6 * tin, 1e6 * tev, 1e6 * tld);
+    printf(
+        "  per iteration the driver does 1 inputs sampling + 1 mg_eval (+ 1 sampling and 1 "
+        "mg_eval per step)\n");
     /* no refactorisation: a factorisation of the effective stiffness costs */
     mgBandSystem sys;
     mg_struct_system(m->st, &sys);
@@ -156,11 +162,12 @@ static int run(const char* path, int vehint, double T, double t_cmp) {
     a = wall();
     for (int k = 0; k < nrep; k++) mg_newmark_predict(nm, f, NULL);
     double tpred = (wall() - a) / nrep;
-    printf("  structure: Newmark create (factorise K_eff and M) %.0f us; one predict %.1f us; "
-           "in the run %.1f us per iteration: %s\n",
-           1e6 * tcreate, 1e6 * tpred, 1e6 * st.cpl_t_structure / ni,
-           st.cpl_t_structure / ni < 0.5 * tcreate ? "no refactorisation"
-                                                    : "POSSIBLE REFACTORISATION");
+    printf(
+        "  structure: Newmark create (factorise K_eff and M) %.0f us; one predict %.1f us; "
+        "in the run %.1f us per iteration: %s\n",
+        1e6 * tcreate, 1e6 * tpred, 1e6 * st.cpl_t_structure / ni,
+        st.cpl_t_structure / ni < 0.5 * tcreate ? "no refactorisation"
+                                                : "POSSIBLE REFACTORISATION");
     mg_newmark_free(nm);
     d->gY = d->gV = d->gA = NULL;
     free(Y);
@@ -173,7 +180,8 @@ static int run(const char* path, int vehint, double T, double t_cmp) {
 
 int main(int argc, char** argv) {
   const char* path = argc > 1 && strcmp(argv[1], "-") ? argv[1]
-                                          : MG_SOURCE_DIR "/bench/data/bench_bridge_1car.yaml";
+                                                      : MG_SOURCE_DIR
+                         "/bench/data/bench_bridge_1car.yaml";
   double Tp = argc > 2 ? atof(argv[2]) : 12.0, Tc = argc > 3 ? atof(argv[3]) : 1.0;
   double tcmp = Tc > 0 ? Tc : Tp;
   int r = run(path, MG_VEHINT_PIM, Tp, tcmp);

@@ -35,16 +35,16 @@ if has hist; then
     "s1_smooth single_line_1car_smooth.yaml 12 --rate 200" \
     "d1_smooth double_line_1car_smooth.yaml 12 --rate 200" \
     "d3_smooth double_line_3car_smooth.yaml 12 --rate 200" \
-    "d3_irr double_line_3car_irregular.yaml 12 --rate 200" \
-    "s3_irr single_line_3car_irregular.yaml 12 --rate 200" |
+    "d3_irr double_line_3car_irregular.yaml 13 --rate 200" \
+    "s3_irr single_line_3car_irregular.yaml 13 --rate 200" |
     xargs -P "$jobs" -L 1 bash -c 'runq "$@"' _
 fi
 
 # --- 5.3 maxima vs speed (Figs 11-12): three cars, irregular, single and double line;
-# duration = until the last magnet has left the bridge (+0.3 s)
+# duration = 1 s lead-in (t_lead) + until the last magnet has left the bridge (+0.3 s)
 if has speed; then
   for kmh in $speeds; do
-    dur=$(awk -v k="$kmh" 'BEGIN{printf "%.3f", (280 + 2*16.194 + 41/3)/(k/3.6) + 0.3}')
+    dur=$(awk -v k="$kmh" 'BEGIN{printf "%.3f", 1 + (280 + 2*16.194 + 41/3)/(k/3.6) + 0.3}')
     echo "speed_d_$kmh double_line_3car_irregular.yaml $dur --rate 100 --set v=$kmh/3.6"
     echo "speed_s_$kmh single_line_3car_irregular.yaml $dur --rate 100 --set v=$kmh/3.6"
   done | xargs -P "$jobs" -L 1 bash -c 'runq "$@"' _
@@ -54,7 +54,7 @@ fi
 if has cars; then
   for k in d s; do
     model=double_line_3car_irregular.yaml; [ $k = s ] && model=single_line_3car_irregular.yaml
-    "$bin" sweep "$m/$model" --vary ncar="$cars" --set dt_s="$dt" --duration 15 --rate 50 \
+    "$bin" sweep "$m/$model" --vary ncar="$cars" --set dt_s="$dt" --duration 16 --rate 50 \
       --jobs "$jobs" --out "$out/cars_$k" \
       --metric bridge.P3.z:min --metric bridge.P3.y:min --metric bridge.P3.y:max \
       > "$out/cars_$k.log" 2>&1 || { echo "sweep $k failed (see $out/cars_$k.log)" >&2; exit 1; }

@@ -148,8 +148,8 @@ static int is_ring(const mgModel* m) { return m->st && mg_struct_is_ring(m->st);
 
 /* structure sample/load at chainage so from the origin: on a ring, so >= 0
  * wraps (split across the seam); before the origin the guideway is rigid */
-static int gw_sample(const mgModel* m, int ls, double so, double len, const double* Y,
-                     double z[3], double y[3]) {
+static int gw_sample(const mgModel* m, int ls, double so, double len, const double* Y, double z[3],
+                     double y[3]) {
   if (is_ring(m) && so - 0.5 * len >= 0) return mg_struct_ring_sample(m->st, ls, so, len, Y, z, y);
   return mg_struct_sample(m->st, ls, so, len, Y, z, y);
 }

@@ -40,10 +40,10 @@ void mg_guideway_accel(const mgModel* m, mgData* d);
 #include "maglev/structure.h"
 
 typedef struct mgRing {
-  int on;                        /* 1: the structure is a ring */
-  int n;                         /* spans in the ring */
-  long held[MG_STRUCT_MAXSPAN];  /* physical span held by each ring span */
-  long nreset;                   /* spans recycled so far */
+  int on;                       /* 1: the structure is a ring */
+  int n;                        /* spans in the ring */
+  long held[MG_STRUCT_MAXSPAN]; /* physical span held by each ring span */
+  long nreset;                  /* spans recycled so far */
 } mgRing;
 
 /* Initialise r at time t (vehicles' positions at t; structure at rest).

@@ -165,8 +165,7 @@ int main(void) {
     for (int j = 10; j < N; j++) worst = fmax(worst, fabs(pk[j] - pk[N - 1]) / pk[N - 1]);
     printf("midspan peaks (mm): span 0 %.5f, 1 %.5f, 10 %.5f, 25 %.5f, 49 %.5f\n", 1e3 * pk[0],
            1e3 * pk[1], 1e3 * pk[10], 1e3 * pk[25], 1e3 * pk[N - 1]);
-    check_abs("ring: midspan peaks of spans 10..49 equal to span 49's (periodic)", worst, 0,
-              0.005);
+    check_abs("ring: midspan peaks of spans 10..49 equal to span 49's (periodic)", worst, 0, 0.005);
     /* vehicle acceleration over span 30 and span 45 (one span = T samples) */
     double v = 300 / 3.6, Ls = 25.0, rate = 1.0 / (ring.t[1] - ring.t[0]);
     int T = (int)lround(Ls / v * rate), i30 = (int)lround(30 * Ls / v * rate);
@@ -192,7 +191,8 @@ int main(void) {
   int r4 = run(0, NM, MG_COUPLING_MONOLITHIC, &me, &st, msg, sizeof(msg), 0);
   check_true("monolithic explicit run", r4 >= 0);
   int r5 = run(1, NM, MG_COUPLING_PARTITIONED, &pr, &st, msg, sizeof(msg), 0);
-  if (r3 >= 0 && r4 >= 0) compare("monolithic, 8 spans: ring of 3 vs explicit", &mr, &me, NM, 0.005);
+  if (r3 >= 0 && r4 >= 0)
+    compare("monolithic, 8 spans: ring of 3 vs explicit", &mr, &me, NM, 0.005);
   if (r3 >= 0 && r5 >= 0)
     compare("ring, 8 spans: monolithic vs partitioned (dt = 1 ms)", &mr, &pr, NM, 0.01);
   trace_free(&mr);
@@ -204,7 +204,8 @@ int main(void) {
   int r7 = run(1, NM, MG_COUPLING_PARTITIONED, &lr, &st, msg, sizeof(msg), 4.0);
   int r8 = run(0, NM, MG_COUPLING_PARTITIONED, &le, &st, msg, sizeof(msg), 4.0);
   check_true("4 m magnet runs", r7 >= 0 && r8 >= 0);
-  if (r7 >= 0 && r8 >= 0) compare("4 m magnet, 8 spans: ring of 3 vs explicit", &lr, &le, NM, 0.005);
+  if (r7 >= 0 && r8 >= 0)
+    compare("4 m magnet, 8 spans: ring of 3 vs explicit", &lr, &le, NM, 0.005);
   trace_free(&lr);
   trace_free(&le);
 

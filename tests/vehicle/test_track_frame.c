@@ -168,7 +168,6 @@ static void test_clothoid(void) {
     memset(Q, 0, sizeof(Q));
     mg_track_frame_forces(m, d, 0, Q);
     double e = fabs(Q[m->root_dof[1]] / mass - fy);
-    if (getenv("MG_TF_DEBUG")) printf("  s %g fy %.12g ref %.12g\n", sc, Q[m->root_dof[1]] / mass, fy);
     if (e > emax) emax = e;
     if (i > 0 && i < 20) { /* inside the clothoid: yaw moment -I_z v^2/(R L) */
       double ez = fabs(Q[m->root_dof[5]] + Iz * v * v / (R * L)) / (Iz * v * v / (R * L));
@@ -200,8 +199,9 @@ static void test_clothoid(void) {
   mg_model_free(m);
 }
 
-/* (c) the UM bogie standing in the superelevated, graded curve */
-static void test_standing(void) {
+/* (c) the UM bogie standing in the superelevated, graded curve, with the
+ * guidance accelerometers compensated (comp = 1) or not (0, seed 004 Fig. 29.45) */
+static void test_standing(int comp) {
   char err[1024], msg[1024];
   const char* set[] = {"contacts_on=0"};
   mgSpec* s = load(BOGIE, 1, set);
@@ -211,7 +211,10 @@ static void test_standing(void) {
     exit(1);
   }
   s->vehicle[0].x0 = 1234.5; /* in the curve, cant 0.12 rad, grade 0.02 */
+  for (int u = 0; u < s->nmag; u++) s->mag[u].compensate_curve = s->mag[u].compensate_gravity = comp;
+  s->body[0].free[0] = 0; /* held longitudinally on the grade (brake / propulsion) */
   mgModel* m = compile(s);
+  printf("(c) compensate_curve = compensate_gravity = %d\n", comp);
   if (!hooked(m)) {
     printf("SKIP (c): mg_eval does not call mg_track_frame_forces yet\n");
     mg_model_free(m);
@@ -234,6 +237,10 @@ static void test_standing(void) {
     fz += d->fa[p] * mg->axis[2] + d->fl[p] * mg->lateral[2];
   }
   double phi = 0.12, th = atan(0.02);
+  int gl = chan(m, "GMagnet_L1.gap"), gr = chan(m, "GMagnet_R1.gap");
+  if (gl >= 0 && gr >= 0)
+    printf("(c) guidance gaps left %.6g m, right %.6g m\n", mg_channel_value(m, d, gl),
+           mg_channel_value(m, d, gr));
   printf("(c) method %d, %d iterations, residual %.3g\n", info.method, info.iterations,
          info.residual);
   check_rel("(c) guidance magnets carry -m g sin(phi) cos(theta) (N)", fy,
@@ -338,7 +345,8 @@ static void test_irregularity(void) {
 int main(void) {
   test_curve();
   test_clothoid();
-  test_standing();
+  test_standing(1);
+  test_standing(0);
   test_irregularity();
   return mg_check_done();
 }
