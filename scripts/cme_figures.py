@@ -127,13 +127,15 @@ if d3s is not None or d3i is not None:
 # ---- Figs 11-12: maxima vs speed (3 cars, irregular)
 speeds = []
 for n in sorted(os.listdir(OUT)) if os.path.isdir(OUT) else []:
-    if n.startswith("speed_d_"):
+    if n.startswith("speed_d_") and not n.endswith(".log"):
         speeds.append(int(n.split("_")[-1]))
 speeds.sort()
 if speeds:
     res = {"d": {}, "s": {}}
     for k in ("d", "s"):
         for v in speeds:
+            if not os.path.exists(os.path.join(OUT, "speed_%s_%d" % (k, v), "summary.json")):
+                continue
             d = load("speed_%s_%d" % (k, v))
             if d is None:
                 continue
@@ -159,13 +161,21 @@ if speeds:
 cars = {}
 for k in ("d", "s"):
     p = os.path.join(OUT, "cars_" + k, "sweep.csv")
-    if not os.path.exists(p):
-        print("missing", p)
+    if os.path.exists(p):
+        with open(p) as f:
+            rows = list(csv.DictReader(f))
+        cars[k] = {int(float(r["ncar"])): (float(r["bridge.P3.z:min"]), float(r["bridge.P3.y:min"]),
+                                           float(r["bridge.P3.y:max"]), r["status"]) for r in rows}
         continue
-    with open(p) as f:
-        rows = list(csv.DictReader(f))
-    cars[k] = {int(float(r["ncar"])): (float(r["bridge.P3.z:min"]), float(r["bridge.P3.y:min"]),
-                                       float(r["bridge.P3.y:max"]), r["status"]) for r in rows}
+    # sweep not finished: the finished runs run_<i> of the list CARS (cme_studies.sh)
+    lst = [int(x) for x in os.environ.get("CARS", "1,2,3,4,6,8").split(",")]
+    for i, n in enumerate(lst):
+        if not os.path.exists(os.path.join(OUT, "cars_" + k, "run_%d" % i, "summary.json")):
+            continue
+        d = load(os.path.join("cars_" + k, "run_%d" % i))
+        if d is not None:
+            cars.setdefault(k, {})[n] = (float(d["bridge.P3.z"].min()), float(d["bridge.P3.y"].min()),
+                                         float(d["bridge.P3.y"].max()), "ok (sweep unfinished)")
 if cars:
     NUM["cars"] = {k: {str(n): v for n, v in r.items()} for k, r in cars.items()}
     fig, ax = plt.subplots(1, 2, figsize=(10, 3.6))

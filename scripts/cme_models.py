@@ -53,6 +53,7 @@ parameters:
   z_rail: 2.0            # m, pole-face level above the girder axis
   nmodes: {nmodes}            # reduce_modes (0: full FE model)
   dt_s: 0.001            # s, partitioned time step (the paper's 1 ms)
+  ctol: 1e-9             # m, partitioned coupling tolerance (guideway displacement change)
 """
 
 BRIDGE = """\
@@ -130,7 +131,7 @@ solver:
   coupling: partitioned
   vehicle_integrator: pim
   dt: dt_s
-  coupling_tol: 1e-9
+  coupling_tol: ctol
   coupling_maxit: 20
   relaxation: aitken
 """
@@ -177,6 +178,8 @@ SCENARIOS = {
                                     ncar=1, double=True, irregular=False),
     "double_line_1car_smooth_mono": dict(title="as double_line_1car_smooth, monolithic coupling, bridge reduced to 30 modes",
                                          ncar=1, double=True, irregular=False, mono=True),
+    "single_line_1car_smooth_mono": dict(title="as single_line_1car_smooth, monolithic coupling, bridge reduced to 30 modes",
+                                         ncar=1, double=False, irregular=False, mono=True),
     "single_line_3car_smooth": dict(title="single line, three cars, smooth (sec. 5.3-5.4 reference)",
                                     ncar=3, double=False, irregular=False),
     "double_line_3car_smooth": dict(title="double line, three cars per train, smooth (sec. 5.2, Figs 9-10)",

@@ -30,6 +30,7 @@ parameters:
   z_rail: 2.0            # m, pole-face level above the girder axis
   nmodes: 0            # reduce_modes (0: full FE model)
   dt_s: 0.001            # s, partitioned time step (the paper's 1 ms)
+  ctol: 1e-9             # m, partitioned coupling tolerance (guideway displacement change)
 
 track:
   structure:
@@ -96,6 +97,6 @@ solver:
   coupling: partitioned
   vehicle_integrator: pim
   dt: dt_s
-  coupling_tol: 1e-9
+  coupling_tol: ctol
   coupling_maxit: 20
   relaxation: aitken

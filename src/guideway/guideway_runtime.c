@@ -197,20 +197,18 @@ static void phys_span_range(const mgModel* m, long j, double* a, double* b) {
 /* extent [lo, hi] (from the origin) of all magnets on structure lines at t */
 static int magnet_extent(const mgModel* m, double t, double* lo, double* hi) {
   const mgSpec* s = m->spec;
-  double vs[64];
-  int nv = s->nvehicle < 64 ? s->nvehicle : 64;
-  for (int v = 0; v < nv; v++) {
-    double vv, va;
-    mg_vehicle_motion(&s->vehicle[v], t, &vs[v], &vv, &va);
-  }
   *lo = INFINITY;
   *hi = -INFINITY;
+  int vlast = -1;
+  double vs = 0, vv, va;
   for (int p = 0; p < m->nmagpt; p++) {
     const mgSpecMagnet* mg = &s->mag[m->pt_mag[p]];
     int vi = m->pt_vehicle[p];
-    if (m->line_st[mg->line] < 0 || vi >= nv) continue;
+    if (m->line_st[mg->line] < 0) continue;
+    if (vi != vlast) mg_vehicle_motion(&s->vehicle[vi], t, &vs, &vv, &va);
+    vlast = vi;
     double dir = s->vehicle[vi].direction < 0 ? -1.0 : 1.0;
-    double sp = vs[vi] + dir * m->pt_x[p] - s->track.structure_origin;
+    double sp = vs + dir * m->pt_x[p] - s->track.structure_origin;
     *lo = fmin(*lo, sp - 0.5 * mg->length);
     *hi = fmax(*hi, sp + 0.5 * mg->length);
   }

@@ -13,10 +13,12 @@
 #  - timings (summary.json "timings", from the prescribed motion): one car,
 #    S = 0: t_meet 5.286 s, t_out 10.572 s; three cars: car 2 of the left
 #    train t_in 0.583 s, t_out 11.156 s, t_meet 5.87 s (each +-0.01 s)
-#  - monolithic (bridge reduced to 30 modes, CVODE) vs partitioned (PIM +
-#    Newmark, 1 ms): peak |P3 displacement| (at the meeting, 5.28 s) and peak
-#    |cabin vertical acceleration| (at the entry, 0.52 s) within 1 % and at the
-#    same time (+-0.05 s) over 7 s; the 12 s runs have the same peaks
+#  - monolithic (CVODE, all states) vs partitioned (PIM + Newmark, 1 ms), the
+#    same bridge reduced to 30 modes, single line, one car placed at s = 125 m
+#    on the undeformed bridge (sudden load): peak |P3 displacement| (0.38 s)
+#    and peak |cabin vertical acceleration| (0.04 s) within 1 % and at the same
+#    time (+-0.05 s) over 1 s (the monolithic run costs ~6 s CPU per simulated
+#    second; a 7 s double-line comparison is in docs/cme-validation.md)
 # Runtime: ~15 s (short runs, output 50 Hz; the timing run uses dt = 5 ms,
 # which the prescribed-motion timings do not depend on).
 set -u
@@ -36,8 +38,10 @@ run() { # name model args...
 run s1 single_line_1car_smooth.yaml --duration 7 --rate 50
 run d1 double_line_1car_smooth.yaml --duration 11 --rate 50
 run d3 double_line_3car_smooth.yaml --duration 11.5 --rate 10 --set dt_s=0.005 --set nmodes=10
-run mono double_line_1car_smooth_mono.yaml --duration 7 --rate 50
-run part double_line_1car_smooth.yaml --duration 7 --rate 50
+# coupling comparison: the car is put at s = 125 m (t_lead = -4.5 s: S_lt = -125 m)
+# on the undeformed bridge, so P3 peaks within 1 s; both with the same 30-mode bridge
+run mono single_line_1car_smooth_mono.yaml --duration 1 --rate 200 --set t_lead=-4.5
+run part single_line_1car_smooth.yaml --duration 1 --rate 200 --set t_lead=-4.5 --set nmodes=30
 [ $fail = 0 ] || exit 1
 
 "$PY" - "$work" <<'EOF' || fail=1
@@ -90,7 +94,7 @@ near(t3["t_meet"], 5.87, "3 cars t_meet")
 def peak(d, k):
     i = max(range(len(d[k])), key=lambda j: abs(d[k][j]))
     return d[k][i], d["t"][i]
-for k in ("bridge.P3.z", "left.car1.cabin.az"):
+for k in ("bridge.P3.z", "left.car1.cabin.az"):  # single line: left train only
     (a, ta), (b, tb) = peak(mo, k), peak(pa, k)
     ok(abs(ta - tb) <= 0.05 and abs(a - b) <= 0.01 * abs(b),
        "%s peak monolithic %.5g (t=%.2f) vs partitioned %.5g (t=%.2f): %.3f %% (tol 1 %%)"

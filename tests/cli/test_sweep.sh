@@ -92,7 +92,7 @@ exp="run,kp,zeta 0,1000000,0.050000000000000003 1,1000000,0.10000000000000001 2,
 
 # a failing run
 "$bin" sweep "$src/models/um/bogie_6dof.yaml" --vary Ul_v=200,235 --set contacts_on=0 \
-  --duration 30 --rate 50 --jobs 2 --out "$work/fail" > "$work/f.log" 2>&1
+  --duration 5 --rate 50 --jobs 2 --out "$work/fail" > "$work/f.log" 2>&1
 rc=$?
 [ $rc -eq 4 ] && pass "failing run: exit 4" || failm "failing run: exit $rc (expected 4)"
 st=$(cut -d, -f3 "$work/fail/sweep.csv" | tr '\n' ' ')

@@ -22,6 +22,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/stat.h>
 
 #include "check.h"
 #include "guideway/guideway_runtime.h"
@@ -35,6 +36,7 @@
 #define CURVE_MODEL MG_SOURCE_DIR "/tests/data/models/curve_body.yaml"
 #define CURVED_TRACK MG_SOURCE_DIR "/models/track/curved_track.yaml"
 #define BOGIE MG_SOURCE_DIR "/models/um/bogie_6dof.yaml"
+#define WORK MG_BINARY_DIR "/tests/work/vehicle.test_track_frame" /* files written by (d) */
 
 static int chan(const mgModel* m, const char* name) {
   for (int k = 0; k < m->nchan; k++)
@@ -215,6 +217,22 @@ static void test_standing(int comp) {
   s->body[0].free[0] = 0; /* held longitudinally on the grade (brake / propulsion) */
   mgModel* m = compile(s);
   printf("(c) compensate_curve = compensate_gravity = %d\n", comp);
+  { /* accelerometer of a guidance point (axis +y) at a pretended 50 m/s, body at rest */
+    mgData* d = mg_data_create(m);
+    mg_guideway_vehicles(m, d, 0);
+    d->veh_v[0] = 50;
+    mg_guideway_inputs(m, d, 0);
+    int p = -1;
+    for (int q = 0; q < m->nmagpt && p < 0; q++)
+      if (s->mag[m->pt_mag[q]].axis[1] > 0.5) p = q;
+    double g = s->scenario.gravity, ph = 0.12, th = atan(0.02), ref = 0.0187;
+    double meas = mg_track_frame_accel(m, d, p, d->x, ref);
+    if (!comp) ref += 2500.0 / 4000 * cos(ph) - g * sin(ph) * cos(th);
+    check_rel(comp ? "(c) compensated lateral accelerometer = acceleration relative to the TSC"
+                   : "(c) uncompensated lateral accelerometer = a_rel + v^2/R cos(phi) - g sin(phi) cos(theta)",
+              meas, ref, 1e-12);
+    mg_data_free(d);
+  }
   if (!hooked(m)) {
     printf("SKIP (c): mg_eval does not call mg_track_frame_forces yet\n");
     mg_model_free(m);
@@ -271,7 +289,9 @@ static int record(const mgModel* m, const mgData* d, void* ctx) {
 static void test_irregularity(void) {
   const double A = 4.17e-3, lam = 9.37, mass = 1234.5, k = 1.187e6, zeta = 0.087, v = 41.3;
   const double c = 2 * zeta * sqrt(k * mass), w = 2 * M_PI * v / lam;
-  FILE* f = fopen("irr_sine.csv", "w");
+  mkdir(MG_BINARY_DIR "/tests/work", 0777);
+  mkdir(WORK, 0777);
+  FILE* f = fopen(WORK "/irr_sine.csv", "w");
   if (!f) {
     printf("FAIL cannot write irr_sine.csv\n");
     exit(1);
@@ -282,7 +302,7 @@ static void test_irregularity(void) {
     fprintf(f, "%.17g,%.17g\n", x, A * sin(2 * M_PI * x / lam));
   }
   fclose(f);
-  f = fopen("irr_oscillator.yaml", "w");
+  f = fopen(WORK "/irr_oscillator.yaml", "w");
   if (!f) exit(1);
   fprintf(f,
           "parameters: {m: %.17g, k: %.17g, c: %.17g, v: %.17g}\n"
@@ -295,7 +315,7 @@ static void test_irregularity(void) {
           "solver: {rtol: 1e-10, atol: 1e-13}\n",
           mass, k, c, v);
   fclose(f);
-  mgSpec* s = load("irr_oscillator.yaml", 0, NULL);
+  mgSpec* s = load(WORK "/irr_oscillator.yaml", 0, NULL);
   mgModel* m = compile(s);
   Rec r = {0};
   r.cap = 4000;
@@ -342,7 +362,66 @@ static void test_irregularity(void) {
   mg_model_free(m);
 }
 
+/* the loader key `track: geometry:` (inline and {file: ...}) and its errors */
+static int write_model(const char* name, const char* track) {
+  char path[1024];
+  snprintf(path, sizeof(path), WORK "/%s", name);
+  FILE* f = fopen(path, "w");
+  if (!f) return -1;
+  fprintf(f, "bodies:\n  - {name: b, mass: 10, inertia: [1, 1, 1], dof: [z]}\n"
+             "connections:\n  - {name: c, body1: track, body2: b, stiffness: [0, 0, 1e4], "
+             "preload: [0, 0, 10*g]}\n%s", track);
+  fclose(f);
+  return 0;
+}
+
+static void expect_error(const char* name, const char* track, const char* what) {
+  char path[1024], err[1024];
+  write_model(name, track);
+  snprintf(path, sizeof(path), WORK "/%s", name);
+  mgSpec* s = mg_spec_load(path, 0, NULL, err, sizeof(err));
+  mgModel* m = NULL;
+  if (s) {
+    m = mg_model_compile(s, err, sizeof(err));
+    if (m && mg_track_frame_compile(m, err, sizeof(err)) == 0) err[0] = 0;
+  }
+  char label[256];
+  snprintf(label, sizeof(label), "loader error for %s mentions '%s' (%s)", name, what, err);
+  check_true(label, err[0] && strstr(err, name) && strstr(err, what));
+  mg_model_free(m);
+}
+
+static void test_loader(void) {
+  char err[1024];
+  mkdir(MG_BINARY_DIR "/tests/work", 0777);
+  mkdir(WORK, 0777);
+  mgSpec* s = mg_spec_load(MG_SOURCE_DIR "/models/track/curved_bogie.yaml", 0, NULL, err, sizeof(err));
+  if (!check_true("curved_bogie.yaml loads (geometry: {file: curved_track.yaml})", s != NULL)) {
+    printf("  %s\n", err);
+    return;
+  }
+  mgGeomPoint p;
+  int r = s->track.geometry ? mg_geom_eval(s->track.geometry, 1000, &p) : -1;
+  check_true("geometry from the file is the curve (curvature 1/4000 at 1000 m)",
+             r == 0 && fabs(p.curvature - 1 / 4000.0) < 1e-15);
+  mg_spec_free(s);
+  expect_error("geom_radius.yaml",
+               "track:\n  geometry:\n    horizontal:\n      - {type: curve, length: 100, radius: -5, "
+               "direction: left}\n",
+               "radius");
+  expect_error("geom_nofile.yaml", "track:\n  geometry: {file: no_such_track.yaml}\n",
+               "no_such_track.yaml");
+  expect_error("geom_filekeys.yaml",
+               "track:\n  geometry: {file: a.yaml, start: {chainage: 0}}\n", "no other keys");
+  expect_error("geom_key.yaml", "track:\n  geometri: {}\n", "geometry");
+  expect_error("geom_outside.yaml",
+               "track:\n  geometry:\n    horizontal: [{type: straight, length: 100}]\n"
+               "scenario: {duration: 1, x0: 250.5}\n",
+               "outside the alignment");
+}
+
 int main(void) {
+  test_loader();
   test_curve();
   test_clothoid();
   test_standing(1);
