@@ -102,8 +102,9 @@ if d3s is not None or d3i is not None:
             ("cme_fig10.png", ("bridge.P3.az", "bridge.P3.ay"), "bridge midpoint P3")):
         fig, ax = plt.subplots(1, 2, figsize=(10, 3.6))
         for a, k, lab in zip(ax, keys, ("(a) vertical", "(b) lateral")):
-            if d3i is not None:
-                a.plot(d3i["t"] - T_LEAD, d3i[k], lw=0.8, label="irregular")
+            if d3i is not None:  # from the first magnet at the bridge end (the lead-in is not drawn)
+                w = d3i["t"] >= T_LEAD
+                a.plot(d3i["t"][w] - T_LEAD, d3i[k][w], lw=0.8, label="irregular")
             if d3s is not None:
                 a.plot(d3s["t"], d3s[k], lw=1.2, label="smooth")
             a.set(xlabel="t [s] (from the first magnet at the bridge end)", ylabel=k + " [m/s^2]",

@@ -35,6 +35,7 @@ void mg_solver_free(void* solver) {
   free(s->rootpt);
   free(s->rootsfound);
   free(s->ut);
+  free(s->jcache);
   free(s);
 }
 
@@ -65,6 +66,16 @@ static int jac(sunrealtype t, N_Vector y, N_Vector fy, SUNMatrix J, void* user, 
   double* f1 = N_VGetArrayPointer(t1);
   int band = SUNMatGetID(J) == SUNMATRIX_BAND;
   long mu = band ? SM_UBAND_B(J) : n, ml = band ? SM_LBAND_B(J) : n;
+  /* partitioned coupling: CVodeReInit at every iteration would force a new
+   * Jacobian each time; an older one serves Newton as well (at most 20
+   * coupling steps old, and only once per CVode call, so that a convergence
+   * failure gets a fresh one) */
+  if (s->jreuse && s->jcache && s->jage < 20 && !band) {
+    s->jreuse = 0;
+    memcpy(SM_DATA_D(J), s->jcache, (size_t)n * n * sizeof(double));
+    return 0;
+  }
+  s->jreuse = 0;
   for (int j = 0; j < n; j++) {
     double xj = x[j], sc = fmax(fabs(xj), fmax(fabs(m->x0[j]), 1e-3));
     double h = 1.4901161193847656e-08 * sc;
@@ -80,6 +91,11 @@ static int jac(sunrealtype t, N_Vector y, N_Vector fy, SUNMatrix J, void* user, 
       double* col = SM_COLUMN_D(J, j);
       for (int i = 0; i < n; i++) col[i] = (f1[i] - f0[i]) / h;
     }
+  }
+  if (s->u0 && !band) {
+    if (!s->jcache) s->jcache = malloc((size_t)n * n * sizeof(double) + 1);
+    if (s->jcache) memcpy(s->jcache, SM_DATA_D(J), (size_t)n * n * sizeof(double));
+    s->jage = 0;
   }
   return 0;
 }

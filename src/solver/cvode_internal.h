@@ -28,6 +28,10 @@ typedef struct Solver {
   const double* u1;
   double tn, dt;
   double* ut;          /* (6 nmagpt) interpolated inputs */
+  /* partitioned coupling: Jacobian kept across CVodeReInit (modified Newton) */
+  double* jcache;      /* (nx x nx) last Jacobian, NULL: none */
+  int jreuse;          /* 1: the next Jacobian request may return jcache */
+  long jage;           /* coupling steps since jcache was computed */
 } Solver;
 
 /* Create the integrator for d (state d->x at t0) into d->solver. */

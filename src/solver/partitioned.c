@@ -439,6 +439,7 @@ int mg_simulate_partitioned(const mgModel* m, mgData* d, const mgSimOptions* opt
         cv->tn = t;
         cv->dt = dt;
         CVodeReInit(cv->mem, t, cv->y);
+        cv->jreuse = 1;
         CVodeSetStopTime(cv->mem, t1);
         double tr = t;
         int flag = CVode(cv->mem, t1, cv->y, &tr, CV_NORMAL);
@@ -527,6 +528,7 @@ int mg_simulate_partitioned(const mgModel* m, mgData* d, const mgSimOptions* opt
       stats->cpl_res_max = res;
     }
     mg_newmark_commit(p->nm);
+    if (cv) cv->jage++;
     step++;
     t = t1;
     stats->cpl_steps = step;

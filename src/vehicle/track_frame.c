@@ -17,10 +17,11 @@
  * and gravity G = (-g sin(theta), g sin(phi) cos(theta), -g cos(phi) cos(theta)).
  * A body of mass m gets f = m (G - A); the frame's angular acceleration gives
  * the Euler moments M = -I omega_f' (finite parts only). */
+#include "vehicle/track_frame.h"
+
 #include <math.h>
 #include <stdio.h>
 
-#include "vehicle/track_frame.h"
 #include "maglev/track_geometry.h"
 #include "model/model_internal.h"
 
@@ -34,9 +35,11 @@ int mg_track_frame_compile(mgModel* m, char* err, size_t errsz) {
     const mgSpecVehicle* vh = &s->vehicle[v];
     if (vh->x0 < s0 - 1e-9 || vh->x0 > s1 + 1e-9) {
       const mgSrcLoc* lc = s->track.geometry_loc.file ? &s->track.geometry_loc : &vh->loc;
-      snprintf(err, errsz, "%s:%d:%d: geometry: vehicle '%s' starts at chainage %g, outside the "
-               "alignment [%g, %g]", lc->file ? lc->file : (s->file ? s->file : "model"),
-               lc->line, lc->col, vh->name, vh->x0, s0, s1);
+      snprintf(err, errsz,
+               "%s:%d:%d: geometry: vehicle '%s' starts at chainage %g, outside the "
+               "alignment [%g, %g]",
+               lc->file ? lc->file : (s->file ? s->file : "model"), lc->line, lc->col, vh->name,
+               vh->x0, s0, s1);
       return -1;
     }
   }
@@ -104,8 +107,7 @@ void mg_track_frame_forces(const mgModel* m, mgData* d, double t, double* Q) {
      * yaw, small-angle projections), d/dt = a (.) + v^2 (.)'; the Dirac
      * parts at kinks of the superelevation and grade are neglected */
     double ct = cos(tf.theta);
-    double mo[3] = {bd->inertia[0] * tf.a * tf.dphi,
-                    bd->inertia[1] * tf.a * tf.vcurv * ct * ct,
+    double mo[3] = {bd->inertia[0] * tf.a * tf.dphi, bd->inertia[1] * tf.a * tf.vcurv * ct * ct,
                     -bd->inertia[2] * (tf.a * tf.kappa + tf.v * tf.v * tf.dkappa)};
     mg_map_addT(cg->R, cg->dof, mo, Q);
   }
@@ -117,15 +119,18 @@ double mg_track_frame_channel(const mgModel* m, const mgData* d, int body, int k
   mg_track_frame_at(m, d, s->body[body].vehicle, body_chainage(m, d, body), &tf);
   const double* ar = &d->body_a[6 * body];
   switch (kind) {
-    case MG_TF_AY_UNCOMP: return ar[1] + tf.acc[1] - tf.grav[1];
-    case MG_TF_AY_COMP: return ar[1];
-    case MG_TF_AZ_UNCOMP: return ar[2] + tf.acc[2] - tf.grav[2] - s->scenario.gravity;
-    default: return 0;
+    case MG_TF_AY_UNCOMP:
+      return ar[1] + tf.acc[1] - tf.grav[1];
+    case MG_TF_AY_COMP:
+      return ar[1];
+    case MG_TF_AZ_UNCOMP:
+      return ar[2] + tf.acc[2] - tf.grav[2] - s->scenario.gravity;
+    default:
+      return 0;
   }
 }
 
-double mg_track_frame_accel(const mgModel* m, const mgData* d, int p, const double* x,
-                            double acc) {
+double mg_track_frame_accel(const mgModel* m, const mgData* d, int p, const double* x, double acc) {
   if (!m->geom) return acc;
   const mgSpec* s = m->spec;
   const mgSpecMagnet* mg = &s->mag[m->pt_mag[p]];

@@ -26,16 +26,16 @@ typedef enum mgtTrackFrameChan {
 
 /* Track frame seen by a vehicle at one chainage, in vehicle axes. */
 typedef struct mgTrackFrame {
-  double s;         /* m, chainage */
-  double kappa;     /* 1/m, horizontal curvature, positive to the vehicle's left */
-  double dkappa;    /* 1/m^2, d kappa / d(distance run) */
-  double phi;       /* rad, superelevation, positive banking to the vehicle's left */
-  double dphi;      /* rad/m, d phi / d(distance run) */
-  double theta;     /* rad, grade angle, positive uphill in the running direction */
-  double vcurv;     /* 1/m, d2z/ds2 (positive: sag) */
-  double v, a;      /* m/s, m/s^2: speed and acceleration along the chainage */
-  double acc[3];    /* m/s^2, acceleration of the frame origin (vehicle axes) */
-  double grav[3];   /* m/s^2, gravity (vehicle axes) */
+  double s;       /* m, chainage */
+  double kappa;   /* 1/m, horizontal curvature, positive to the vehicle's left */
+  double dkappa;  /* 1/m^2, d kappa / d(distance run) */
+  double phi;     /* rad, superelevation, positive banking to the vehicle's left */
+  double dphi;    /* rad/m, d phi / d(distance run) */
+  double theta;   /* rad, grade angle, positive uphill in the running direction */
+  double vcurv;   /* 1/m, d2z/ds2 (positive: sag) */
+  double v, a;    /* m/s, m/s^2: speed and acceleration along the chainage */
+  double acc[3];  /* m/s^2, acceleration of the frame origin (vehicle axes) */
+  double grav[3]; /* m/s^2, gravity (vehicle axes) */
 } mgTrackFrame;
 
 /* Attach the compiled geometry of the spec (m->spec->track.geometry) to the
@@ -64,7 +64,6 @@ double mg_track_frame_channel(const mgModel* m, const mgData* d, int body, int k
  * roll, from the state x) unless compensate_gravity (seed 004 §29.8.2,
  * Fig. 29.45). The vertical part stays relative to the TSC. Returns acc
  * unchanged without geometry. */
-double mg_track_frame_accel(const mgModel* m, const mgData* d, int p, const double* x,
-                            double acc);
+double mg_track_frame_accel(const mgModel* m, const mgData* d, int p, const double* x, double acc);
 
 #endif

@@ -91,9 +91,10 @@ static void test_curve(void) {
   double mass = param(s, "m"), R = param(s, "R"), phi = param(s, "phi"), v = param(s, "v");
   double g = s->scenario.gravity, ky = param(s, "ky");
   double ay = v * v / R * cos(phi) - g * sin(phi);
-  printf("curve R = %g m, phi = %g rad, v = %g m/s: v^2/R cos(phi) - g sin(phi) = %.10g m/s^2 "
-         "= cos(phi) (v^2/R - g tan(phi)) = %.10g\n",
-         R, phi, v, ay, cos(phi) * (v * v / R - g * tan(phi)));
+  printf(
+      "curve R = %g m, phi = %g rad, v = %g m/s: v^2/R cos(phi) - g sin(phi) = %.10g m/s^2 "
+      "= cos(phi) (v^2/R - g tan(phi)) = %.10g\n",
+      R, phi, v, ay, cos(phi) * (v * v / R - g * tan(phi)));
   mgData* d = mg_data_create(m);
   mg_guideway_vehicles(m, d, 0.7);
   double Q[6] = {0};
@@ -104,8 +105,8 @@ static void test_curve(void) {
   check_rel("(a) direct: normal force / m = -(g cos(phi) + v^2/R sin(phi))", Q[qz] / mass,
             -(g * cos(phi) + v * v / R * sin(phi)), 1e-12);
   memset(d->body_a, 0, 6 * sizeof(double));
-  check_rel("(a) direct: ay_uncomp at rest in the frame", mg_track_frame_channel(m, d, 0, MG_TF_AY_UNCOMP),
-            ay, 1e-12);
+  check_rel("(a) direct: ay_uncomp at rest in the frame",
+            mg_track_frame_channel(m, d, 0, MG_TF_AY_UNCOMP), ay, 1e-12);
   mg_data_free(d);
 
   if (!hooked(m)) {
@@ -160,7 +161,8 @@ static void test_clothoid(void) {
   for (int i = 0; i <= 20; i++) {
     double sc = 500 + L * i / 20.0;
     double kap = (sc - 500) / (R * L), phi = 0.12 * (sc - 500) / L;
-    double gr = sc > 600 ? 0.02 * (sc - 600) / 400 : 0, gc = sc >= 600 ? 0.02 / 400 : 0; /* elements start at their start */
+    double gr = sc > 600 ? 0.02 * (sc - 600) / 400 : 0,
+           gc = sc >= 600 ? 0.02 / 400 : 0; /* elements start at their start */
     double th = atan(gr);
     double fy = g * sin(phi) * cos(th) - v * v * (kap * cos(phi) - gc * cos(th) * sin(phi));
     double Q[12], Qm[12];
@@ -180,11 +182,14 @@ static void test_clothoid(void) {
     memset(Qm, 0, sizeof(Qm));
     mg_track_frame_forces(m, d, 0, Qm);
     s->vehicle[0].direction = 1;
-    double e2 = fabs(Qm[m->root_dof[1]] + Q[m->root_dof[1]]) + fabs(Qm[m->root_dof[2]] - Q[m->root_dof[2]]);
+    double e2 =
+        fabs(Qm[m->root_dof[1]] + Q[m->root_dof[1]]) + fabs(Qm[m->root_dof[2]] - Q[m->root_dof[2]]);
     if (e2 > emir) emir = e2;
   }
-  check_abs("(b) clothoid: lateral force / m vs closed form (linear curvature and cant), max "
-            "error / (v^2/R)", emax / eref, 0, 1e-9);
+  check_abs(
+      "(b) clothoid: lateral force / m vs closed form (linear curvature and cant), max "
+      "error / (v^2/R)",
+      emax / eref, 0, 1e-9);
   check_abs("(b) clothoid: yaw Euler moment = -I_z v^2/(R L), max rel. error", emz, 0, 1e-9);
   check_abs("(b) direction -1: lateral force mirrored, normal force equal (N)", emir, 0, 1e-9);
   /* straight level track with no geometry: exactly (-m a, 0, -m g) */
@@ -213,7 +218,8 @@ static void test_standing(int comp) {
     exit(1);
   }
   s->vehicle[0].x0 = 1234.5; /* in the curve, cant 0.12 rad, grade 0.02 */
-  for (int u = 0; u < s->nmag; u++) s->mag[u].compensate_curve = s->mag[u].compensate_gravity = comp;
+  for (int u = 0; u < s->nmag; u++)
+    s->mag[u].compensate_curve = s->mag[u].compensate_gravity = comp;
   s->body[0].free[0] = 0; /* held longitudinally on the grade (brake / propulsion) */
   mgModel* m = compile(s);
   printf("(c) compensate_curve = compensate_gravity = %d\n", comp);
@@ -229,7 +235,8 @@ static void test_standing(int comp) {
     double meas = mg_track_frame_accel(m, d, p, d->x, ref);
     if (!comp) ref += 2500.0 / 4000 * cos(ph) - g * sin(ph) * cos(th);
     check_rel(comp ? "(c) compensated lateral accelerometer = acceleration relative to the TSC"
-                   : "(c) uncompensated lateral accelerometer = a_rel + v^2/R cos(phi) - g sin(phi) cos(theta)",
+                   : "(c) uncompensated lateral accelerometer = a_rel + v^2/R cos(phi) - g "
+                     "sin(phi) cos(theta)",
               meas, ref, 1e-12);
     mg_data_free(d);
   }
@@ -331,7 +338,8 @@ static void test_irregularity(void) {
   mgSimStats st;
   char msg[1024];
   int rc = mg_simulate(m, d, &o, record, &r, &st, msg, sizeof(msg));
-  if (!check_true("(d) run ok", rc >= 0 && r.n > 2000)) printf("  rc %d, %d samples: %s\n", rc, r.n, msg);
+  if (!check_true("(d) run ok", rc >= 0 && r.n > 2000))
+    printf("  rc %d, %d samples: %s\n", rc, r.n, msg);
   /* least squares z = a cos(w t) + b sin(w t) + e over the last 2 s */
   double S[3][4] = {{0}};
   double eirr = 0;
@@ -353,8 +361,8 @@ static void test_irregularity(void) {
     }
   double a = S[0][3] / S[0][0], b = S[1][3] / S[1][1];
   double H = sqrt(k * k + c * c * w * w) / sqrt(pow(k - mass * w * w, 2) + c * c * w * w);
-  printf("(d) f = %.6g Hz, f_n = %.6g Hz, zeta = %g\n", w / (2 * M_PI),
-         sqrt(k / mass) / (2 * M_PI), zeta);
+  printf("(d) f = %.6g Hz, f_n = %.6g Hz, zeta = %g\n", w / (2 * M_PI), sqrt(k / mass) / (2 * M_PI),
+         zeta);
   check_rel("(d) steady amplitude ratio |z| / A = |H(w)|", sqrt(a * a + b * b) / A, H, 5e-3);
   check_abs("(d) mag.irr = A sin(2 pi s / lambda) at the magnet chainage (m)", eirr, 0, 1e-6 * A);
   free(r.t);
@@ -368,9 +376,11 @@ static int write_model(const char* name, const char* track) {
   snprintf(path, sizeof(path), WORK "/%s", name);
   FILE* f = fopen(path, "w");
   if (!f) return -1;
-  fprintf(f, "bodies:\n  - {name: b, mass: 10, inertia: [1, 1, 1], dof: [z]}\n"
-             "connections:\n  - {name: c, body1: track, body2: b, stiffness: [0, 0, 1e4], "
-             "preload: [0, 0, 10*g]}\n%s", track);
+  fprintf(f,
+          "bodies:\n  - {name: b, mass: 10, inertia: [1, 1, 1], dof: [z]}\n"
+          "connections:\n  - {name: c, body1: track, body2: b, stiffness: [0, 0, 1e4], "
+          "preload: [0, 0, 10*g]}\n%s",
+          track);
   fclose(f);
   return 0;
 }
@@ -395,7 +405,8 @@ static void test_loader(void) {
   char err[1024];
   mkdir(MG_BINARY_DIR "/tests/work", 0777);
   mkdir(WORK, 0777);
-  mgSpec* s = mg_spec_load(MG_SOURCE_DIR "/models/track/curved_bogie.yaml", 0, NULL, err, sizeof(err));
+  mgSpec* s =
+      mg_spec_load(MG_SOURCE_DIR "/models/track/curved_bogie.yaml", 0, NULL, err, sizeof(err));
   if (!check_true("curved_bogie.yaml loads (geometry: {file: curved_track.yaml})", s != NULL)) {
     printf("  %s\n", err);
     return;
@@ -405,14 +416,15 @@ static void test_loader(void) {
   check_true("geometry from the file is the curve (curvature 1/4000 at 1000 m)",
              r == 0 && fabs(p.curvature - 1 / 4000.0) < 1e-15);
   mg_spec_free(s);
-  expect_error("geom_radius.yaml",
-               "track:\n  geometry:\n    horizontal:\n      - {type: curve, length: 100, radius: -5, "
-               "direction: left}\n",
-               "radius");
+  expect_error(
+      "geom_radius.yaml",
+      "track:\n  geometry:\n    horizontal:\n      - {type: curve, length: 100, radius: -5, "
+      "direction: left}\n",
+      "radius");
   expect_error("geom_nofile.yaml", "track:\n  geometry: {file: no_such_track.yaml}\n",
                "no_such_track.yaml");
-  expect_error("geom_filekeys.yaml",
-               "track:\n  geometry: {file: a.yaml, start: {chainage: 0}}\n", "no other keys");
+  expect_error("geom_filekeys.yaml", "track:\n  geometry: {file: a.yaml, start: {chainage: 0}}\n",
+               "no other keys");
   expect_error("geom_key.yaml", "track:\n  geometri: {}\n", "geometry");
   expect_error("geom_outside.yaml",
                "track:\n  geometry:\n    horizontal: [{type: straight, length: 100}]\n"
