@@ -178,7 +178,11 @@ static int run(const char* path, int vehint, double T, double t_cmp) {
   return 0;
 }
 
+/* single-threaded OpenBLAS, as the maglev CLI (bench/README.md) */
+void openblas_set_num_threads(int num_threads);
+
 int main(int argc, char** argv) {
+  if (!getenv("OPENBLAS_NUM_THREADS")) openblas_set_num_threads(1);
   const char* path = argc > 1 && strcmp(argv[1], "-") ? argv[1]
                                                       : MG_SOURCE_DIR
                          "/bench/data/bench_bridge_1car.yaml";

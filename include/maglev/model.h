@@ -76,6 +76,11 @@ typedef struct mgModel {
   int* dof_axis;          /* (ndof) axis 0..5 of each coordinate */
   double* mass;           /* (ndof x ndof) column-major generalised mass matrix */
   double* mass_chol;      /* (ndof x ndof) its Cholesky factor (LAPACK 'L') */
+  /* M is block diagonal: one block per root body (its free coordinates) */
+  int nblock;             /* root bodies with free coordinates */
+  int* block_n;           /* (nblock) coordinates of each block (<= 6) */
+  int* block_q0;          /* (nblock) first coordinate (coordinates of a root are contiguous) */
+  double* block_chol;     /* (nblock x 36) Cholesky factor 'L' of each block, column-major */
   double* x0;             /* (nx) initial state */
   char (*state_name)[MG_CHAN_NAME_MAX]; /* (nx) */
   /* connections */

@@ -199,6 +199,35 @@ mgModel* mg_model_compile(mgSpec* spec, char* err, size_t errsz) {
         }
       }
     }
+    /* per-root blocks: coordinates of one root are numbered contiguously */
+    m->block_n = malloc((size_t)nb * sizeof(int));
+    m->block_q0 = malloc((size_t)nb * sizeof(int));
+    m->block_chol = calloc((size_t)nb * 36, sizeof(double));
+    if (!m->block_n || !m->block_q0 || !m->block_chol) goto oom;
+    for (int b = 0; b < nb; b++) {
+      int q0 = -1, nq = 0;
+      for (int j = 0; j < 6; j++)
+        if (m->root_dof[6 * b + j] >= 0) {
+          if (q0 < 0) q0 = m->root_dof[6 * b + j];
+          nq++;
+        }
+      if (nq == 0) continue;
+      int k = m->nblock++;
+      m->block_n[k] = nq;
+      m->block_q0[k] = q0;
+      double* L = &m->block_chol[36 * k];
+      for (int j = 0; j < nq; j++)
+        for (int i = 0; i < nq; i++) L[j * nq + i] = m->mass[(size_t)(q0 + j) * ndof + q0 + i];
+      int info = LAPACKE_dpotrf(LAPACK_COL_MAJOR, 'L', nq, L, nq);
+      if (info != 0) {
+        int q = q0 + (info > 0 ? info - 1 : 0);
+        const mgSpecBody* bd = &s->body[m->dof_body[q]];
+        char what[128];
+        snprintf(what, sizeof(what), "%s of body '%s'", dof_names[m->dof_axis[q]], bd->name);
+        fail(err, errsz, &bd->loc, "mass", "mass matrix is singular at coordinate %s%s", what, "");
+        goto fail;
+      }
+    }
     memcpy(m->mass_chol, m->mass, (size_t)ndof * ndof * sizeof(double));
     int info = LAPACKE_dpotrf(LAPACK_COL_MAJOR, 'L', ndof, m->mass_chol, ndof);
     if (info != 0) {
@@ -244,6 +273,9 @@ void mg_model_free(mgModel* m) {
   free(m->dof_axis);
   free(m->mass);
   free(m->mass_chol);
+  free(m->block_n);
+  free(m->block_q0);
+  free(m->block_chol);
   free(m->x0);
   free(m->state_name);
   free(m->conn_map);

@@ -230,7 +230,12 @@ static int pim_setup(const mgModel* m, mgData* d, Part* p, double dt, char* msg,
         Ab[(size_t)j * nn + i] = A[(size_t)bk->xs[j] * n + bk->xs[i]];
     for (int j = 0; j < mm - 1; j++)
       for (int i = 0; i < nn; i++) Bb[(size_t)j * nn + i] = B[(size_t)bk->us[j] * n + bk->xs[i]];
-    for (int i = 0; i < nn; i++) Bb[(size_t)(mm - 1) * nn + i] = c[bk->xs[i]];
+    /* constant term f(x_lin, 0): zero at an equilibrium; round-off below
+     * 1e-9 (m/s^2, A/s, ...) is dropped so identical cars share one exponential */
+    for (int i = 0; i < nn; i++) {
+      double ci = c[bk->xs[i]];
+      Bb[(size_t)(mm - 1) * nn + i] = fabs(ci) < 1e-9 ? 0.0 : ci;
+    }
     /* same matrices as an earlier block? (the constant column may differ) */
     for (int e = 0; e < b && !bk->pim; e++) {
       PimBlock* o = &p->blk[e];
@@ -417,8 +422,12 @@ int mg_simulate_partitioned(const mgModel* m, mgData* d, const mgSimOptions* opt
   while (status == MG_OK && step < nsteps) {
     double t1 = opt->t0 + (double)(step + 1) * dt;
     memcpy(p->xn, d->x, (size_t)n * sizeof(double));
-    /* inputs at t_n from the committed structure state */
-    inputs_from(m, d, t, mg_newmark_Y(p->nm), mg_newmark_V(p->nm), mg_newmark_A(p->nm), p->u0);
+    /* inputs at t_n: those of the converged iteration of the last step (they
+     * differ from the committed state's by less than the tolerance) */
+    if (step == 0)
+      inputs_from(m, d, t, mg_newmark_Y(p->nm), mg_newmark_V(p->nm), mg_newmark_A(p->nm), p->u0);
+    else
+      memcpy(p->u0, p->u1, (size_t)np6 * sizeof(double));
     /* first guess: the last step's motion (seed 000 §4) */
     memcpy(p->Yg, mg_newmark_Y(p->nm), (size_t)nsd * sizeof(double));
     memcpy(p->Vg, mg_newmark_V(p->nm), (size_t)nsd * sizeof(double));
@@ -546,12 +555,8 @@ int mg_simulate_partitioned(const mgModel* m, mgData* d, const mgSimOptions* opt
       }
       stats->ring_resets += nr;
     }
-    /* the state at t_n+1 with the committed structure motion */
-    d->u_in = NULL;
-    d->gY = mg_newmark_Y(p->nm);
-    d->gV = mg_newmark_V(p->nm);
-    d->gA = mg_newmark_A(p->nm);
-    mg_eval(m, d, t, d->x, d->xdot);
+    /* the kinematics of the last iteration serve the gap check; the state at
+     * t_n+1 with the committed structure motion is evaluated for outputs */
     for (int i = 0; i < n; i++)
       if (!isfinite(d->x[i])) {
         snprintf(msg, msgsz, "t = %.6g s: %s: non-finite value in the state", t, m->state_name[i]);
@@ -561,6 +566,11 @@ int mg_simulate_partitioned(const mgModel* m, mgData* d, const mgSimOptions* opt
     if (status != MG_OK) break;
     int gp = opt->stop_on_gap ? gap_violation(m, d) : -1;
     if (gp >= 0 || step % every == 0) {
+      d->u_in = NULL;
+      d->gY = mg_newmark_Y(p->nm);
+      d->gV = mg_newmark_V(p->nm);
+      d->gA = mg_newmark_A(p->nm);
+      mg_eval(m, d, t, d->x, d->xdot);
       if (out && out(m, d, ctx)) status = MG_ERR_INTERRUPT;
       stats->samples++;
     }

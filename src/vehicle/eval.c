@@ -205,11 +205,25 @@ int mg_eval(const mgModel* m, mgData* d, double t, const double* x, double* xdot
     }
   }
 
-  /* q'' = M^-1 Q with the Cholesky factor computed at compile time */
+  /* q'' = M^-1 Q with the Cholesky factors of the per-root blocks of M
+   * computed at compile time (forward and back substitution, <= 6 x 6) */
   if (nd) {
     memcpy(d->qacc, d->Q, (size_t)nd * sizeof(double));
-    int info = LAPACKE_dpotrs_work(LAPACK_COL_MAJOR, 'L', nd, 1, m->mass_chol, nd, d->qacc, nd);
-    if (info) return MG_ERR_LAPACK;
+    for (int k = 0; k < m->nblock; k++) {
+      int n = m->block_n[k];
+      const double* L = &m->block_chol[36 * k];
+      double* y = d->qacc + m->block_q0[k];
+      for (int i = 0; i < n; i++) {
+        double v = y[i];
+        for (int j = 0; j < i; j++) v -= L[j * n + i] * y[j];
+        y[i] = v / L[i * n + i];
+      }
+      for (int i = n - 1; i >= 0; i--) {
+        double v = y[i];
+        for (int j = i + 1; j < n; j++) v -= L[i * n + j] * y[j];
+        y[i] = v / L[i * n + i];
+      }
+    }
     memcpy(xdot, qd, (size_t)nd * sizeof(double));
     memcpy(xdot + nd, d->qacc, (size_t)nd * sizeof(double));
   }
@@ -226,12 +240,15 @@ int mg_eval(const mgModel* m, mgData* d, double t, const double* x, double* xdot
     mg_map_apply(cg->P, cg->dof, d->qacc, &d->body_a[6 * b]);
     mg_map_apply(cg->R, cg->dof, d->qacc, &d->body_a[6 * b + 3]);
   }
-  double ke = 0;
-  for (int j = 0; j < nd; j++) {
-    double mv = 0;
-    const double* col = &m->mass[(size_t)j * nd];
-    for (int i = 0; i < nd; i++) mv += col[i] * qd[i];
-    ke += 0.5 * qd[j] * mv;
+  double ke = 0; /* per block of M */
+  for (int k = 0; k < m->nblock; k++) {
+    int q0 = m->block_q0[k], n = m->block_n[k];
+    for (int j = q0; j < q0 + n; j++) {
+      double mv = 0;
+      const double* col = &m->mass[(size_t)j * nd];
+      for (int i = q0; i < q0 + n; i++) mv += col[i] * qd[i];
+      ke += 0.5 * qd[j] * mv;
+    }
   }
   d->kinetic = ke;
   for (int i = 0; i < m->nx; i++)
