@@ -10,6 +10,7 @@
 #include "maglev/irregularity.h"
 #include "maglev/structure.h"
 #include "model/model_internal.h"
+#include "vehicle/track_frame.h"
 
 typedef struct {
   mgChannel* ch;
@@ -85,6 +86,15 @@ int mg_model_channels(mgModel* m, char* err, size_t errsz) {
         snprintf(nm, sizeof(nm), "%s.%s%s", s->body[b].name, pre[kind], mg_dof_name(a));
         r |= add(&l, nm, a < 3 ? tu[kind] : ru[kind], MG_CH_BODY_U + kind, 6 * b + a);
       }
+  /* track-frame (TSC) accelerations of every body (seed 004 §29.8.7) */
+  if (m->geom) {
+    static const char* const tfn[MG_TF_NKIND] = {"ay_uncomp", "ay_comp", "az_uncomp"};
+    for (int b = 0; b < s->nbody; b++)
+      for (int k = 0; k < MG_TF_NKIND; k++) {
+        snprintf(nm, sizeof(nm), "%s.%s", s->body[b].name, tfn[k]);
+        r |= add(&l, nm, "m/s^2", MG_CH_TRACK_FRAME, MG_TF_NKIND * b + k);
+      }
+  }
   for (int u = 0; u < s->nmag; u++) {
     const mgSpecMagnet* mg = &s->mag[u];
     for (int i = 0; i < mg->npoint; i++) {
@@ -169,6 +179,8 @@ double mg_channel_value(const mgModel* m, const mgData* d, int k) {
     case MG_CH_MAG_DIRR: return d->pt_dirr[c->index];
     case MG_CH_MAG_BEAM: return d->pt_beam[c->index];
     case MG_CH_VEH_S: return d->veh_s[c->index];
+    case MG_CH_TRACK_FRAME:
+      return mg_track_frame_channel(m, d, c->index / MG_TF_NKIND, c->index % MG_TF_NKIND);
     case MG_CH_ST_UNDER: return mg_guideway_under(m, d, c->index);
     case MG_CH_ST_OUT: {
       double o[6];

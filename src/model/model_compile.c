@@ -10,6 +10,7 @@
 #include "maglev/status.h"
 #include "guideway/guideway_runtime.h"
 #include "model/model_internal.h"
+#include "vehicle/track_frame.h"
 
 static const char* const dof_names[6] = {"x", "y", "z", "roll", "pitch", "yaw"};
 
@@ -240,6 +241,7 @@ mgModel* mg_model_compile(mgSpec* spec, char* err, size_t errsz) {
     }
   }
 
+  if (mg_track_frame_compile(m, err, errsz)) goto fail;
   if (mg_model_layout(m, err, errsz)) goto fail;
   if (mg_model_channels(m, err, errsz)) goto fail;
   free(parent);

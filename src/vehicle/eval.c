@@ -10,6 +10,7 @@
 #include "maglev/status.h"
 #include "guideway/guideway_runtime.h"
 #include "model/model_internal.h"
+#include "vehicle/track_frame.h"
 
 /* spring-dampers between bodies or to the track (spec.h: F2 = f0 - k d - c d') */
 static void connection_forces(const mgModel* m, mgData* d, const double* q, const double* qd) {
@@ -136,7 +137,7 @@ static int magnet_derivs(const mgModel* m, mgData* d, double t, const double* x,
       const mgPointMap* pm = &m->pt_map[p];
       double aa[3];
       mg_map_apply(pm->P, pm->dof, d->qacc, aa);
-      double acc = mg_dot3(mg->axis, aa);
+      double acc = mg_track_frame_accel(m, d, p, x, mg_dot3(mg->axis, aa));
       const double* w = &d->pt_w[6 * p];
       double wa[3] = {0, w[4], w[5]};
       d->kin[p].track_acc = mg_dot3(mg->axis, wa);
@@ -182,13 +183,9 @@ int mg_eval(const mgModel* m, mgData* d, double t, const double* x, double* xdot
   }
   mg_guideway_inputs(m, d, m->st_x < 0);
 
-  /* gravity and the inertial force of the accelerating vehicle frame */
-  double g = s->scenario.gravity;
-  for (int b = 0; b < s->nbody; b++) {
-    const mgSpecBody* bd = &s->body[b];
-    double f[3] = {-bd->mass * d->veh_a[bd->vehicle], 0, -bd->mass * g};
-    mg_map_addT(m->body_cg[b].P, m->body_cg[b].dof, f, d->Q);
-  }
+  /* gravity and the d'Alembert forces of the moving track frame (straight
+   * level track: -m a along x, -m g along z) */
+  mg_track_frame_forces(m, d, t, d->Q);
   connection_forces(m, d, q, qd);
   contact_forces(m, d, q, qd);
   int r = magnet_forces(m, d, t, x);
