@@ -24,7 +24,7 @@ static int default_line(const mgLoad* L, int body) {
 static const char* const mag_keys[] = {
     "name",  "model",  "body",   "point",  "points",        "point_names", "axis",    "lateral",
     "cant",  "S0",     "F0",     "length", "lateral_shift", "line",        "enabled", "rail",
-    "accel", "sensor", "repeat", NULL};
+    "accel", "sensor", "compensate_curve", "compensate_gravity", "repeat", NULL};
 #define NMAGKEYS ((int)(sizeof(mag_keys) / sizeof(mag_keys[0])) - 1)
 
 static const char* const accel_names[] = {"ideal", "sensor", NULL};
@@ -249,6 +249,8 @@ int mg_load_magnet(mgLoad* L, mgYNode* m, int index) {
       (!mg_ymap_get(m, "line") && (g->line = default_line(L, g->body), 0)) ||
       mg_load_enum(L, m, "rail", rail_names, MG_RAIL_AUTO, &g->rail) ||
       mg_load_bool(L, m, "enabled", 1, &g->enabled) ||
+      mg_load_bool(L, m, "compensate_curve", 0, &g->compensate_curve) ||
+      mg_load_bool(L, m, "compensate_gravity", 0, &g->compensate_gravity) ||
       mg_load_enum(L, m, "accel", accel_names, MG_ACCEL_IDEAL, &g->accel) ||
       load_sensor(L, m, ctx, g) || load_model_params(L, m, ctx, g))
     return -1;

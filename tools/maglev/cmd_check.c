@@ -95,8 +95,13 @@ int cmd_check(int argc, char** argv) {
   printf("model: %s\n", o.model);
   printf("bodies: %d (%d independent)\n", s->nbody, nroot);
   printf("degrees of freedom: %d\n", m->ndof);
-  printf("states: %d = %d positions + %d velocities + %d magnet/controller + %d sensor\n", m->nx,
+  printf("states: %d = %d positions + %d velocities + %d magnet/controller + %d sensor", m->nx,
          m->ndof, m->ndof, nzmag, 2 * nsens);
+  if (m->st_x >= 0) printf(" + %d structure", 2 * m->nsd);
+  printf("\n");
+  if (m->st)
+    printf("structure: %d unknowns (%s coupling)\n", m->nsd,
+           s->solver.coupling == MG_COUPLING_PARTITIONED ? "partitioned" : "monolithic");
   printf("total mass: %.6g kg (weight %.6g N)\n", mass, mass * s->scenario.gravity);
   printf("magnet units: %d, force points: %d; contacts: %d, contact points: %d\n", m->nmag,
          m->nmagpt, s->ncontact, m->ncpt);
