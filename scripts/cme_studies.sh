@@ -6,7 +6,8 @@
 #   scripts/cme_studies.sh [BIN] [OUT] [parts]     parts: any of hist speed cars (default all)
 # Environment: JOBS (parallel runs, default 2), SPEEDS (km/h list, default
 # "40 60 80 100 120 140 160"), CARS (sweep range, default 1:8:8), DT (s, default 0.001).
-# Wall time on 2 (shared) cores: hist ~1 min, speed ~4 min, cars ~5 min.
+# Wall time on 2 shared cores (load 7-11, 2026-12-13): hist ~3 min, speed ~10 min,
+# cars (CARS=1,2,3,4,6,8, as for docs/figures) ~10 min; about 3x less on an idle machine.
 set -eu
 here="$(cd "$(dirname "$0")/.." && pwd)"
 bin="${1:-$here/build/maglev}"
