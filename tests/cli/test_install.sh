@@ -30,7 +30,10 @@ int main(int argc, char** argv) {
 C
 export PKG_CONFIG_PATH="$work/prefix/lib/pkgconfig:$work/prefix/lib/x86_64-linux-gnu/pkgconfig"
 flags=$(pkg-config --cflags --libs --static maglev) || { echo "FAIL pkg-config maglev"; exit 1; }
-cc -std=c11 -o "$work/tiny" "$work/tiny.c" $flags > "$work/cc.log" 2>&1 ||
+# a sanitizer build installs an instrumented library: link the runtime too
+san=""
+grep -q "^MAGLEV_SANITIZE:BOOL=ON" "$build/CMakeCache.txt" 2>/dev/null && san="-fsanitize=address,undefined"
+cc -std=c11 $san -o "$work/tiny" "$work/tiny.c" $flags > "$work/cc.log" 2>&1 ||
   { echo "FAIL compile against the installed library"; cat "$work/cc.log"; exit 1; }
 out=$("$work/tiny" "$src/models/basic/spring_mass.yaml")
 echo "$out" | grep -q "^ok 2001 samples" && echo "PASS installed library runs a model: $out" ||

@@ -11,7 +11,7 @@
 #include "maglev/status.h"
 
 /* largest model (states) for the eigen-analysis in check: dense O(n^3) */
-#define CHECK_LINEAR_MAX_STATES 2000
+#define CHECK_LINEAR_MAX_STATES 600
 
 /* linear analysis summary; the unstable eigenvalues as warnings on stderr */
 static void check_linear(const mgModel* m) {
