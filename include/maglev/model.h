@@ -190,6 +190,11 @@ int mg_eval(const mgModel* m, mgData* d, double t, const double* x, double* xdot
  * 0) into sel (size nchan); returns their number. */
 int mg_channels_select(const mgModel* m, int npat, char* const* pat, int* sel);
 
+/* Only the magnet kinematics, the magnet forces and their loads on the
+ * structure (d->kin, fa, fl, st_f) at (t, x): what the partitioned coupling
+ * needs after each vehicle step. Returns as mg_eval. */
+int mg_eval_magnet_loads(const mgModel* m, mgData* d, double t, const double* x);
+
 /* Value of output channel k after an evaluation. */
 double mg_channel_value(const mgModel* m, const mgData* d, int k);
 

@@ -226,6 +226,13 @@ int mg_struct_sample(const mgStructure* st, int line, double s, double len, cons
                      double z[3], double y[3]);
 
 /* Number of named output points. */
+/* mg_struct_sample of a point (len = 0) for displacement, velocity and
+ * acceleration vectors at once: z[k][0..2], y[k][0..2] for k = Y, V, A (one
+ * element search and one set of shape functions). No allocation. Returns
+ * MG_OK or MG_ERR_INPUT. */
+int mg_struct_sample3(const mgStructure* st, int line, double s, const double* Y,
+                      const double* V, const double* A, double z[3][3], double y[3][3]);
+
 int mg_struct_nout(const mgStructure* st);
 
 /* Index of an output point by name ("mid", "P3"), or -1. */

@@ -293,14 +293,26 @@ void mg_guideway_inputs(const mgModel* m, mgData* d, int with_acc) {
         int ls = m->line_st[l];
         double so = sp - s->track.structure_origin;
         double zY[3], yY[3], zV[3], yV[3], zA[3], yA[3];
-        gw_sample(m, ls, so, mg->length, d->gY, zY, yY);
-        gw_sample(m, ls, so, mg->length, d->gV, zV, yV);
+        if (mg->length == 0 && !is_ring(m) && with_acc && d->gA) {
+          /* point magnet: Y, V and A from one set of shape functions */
+          double z3[3][3], y3[3][3];
+          mg_struct_sample3(m->st, ls, so, d->gY, d->gV, d->gA, z3, y3);
+          memcpy(zY, z3[0], sizeof(zY));
+          memcpy(yY, y3[0], sizeof(yY));
+          memcpy(zV, z3[1], sizeof(zV));
+          memcpy(yV, y3[1], sizeof(yV));
+          memcpy(zA, z3[2], sizeof(zA));
+          memcpy(yA, y3[2], sizeof(yA));
+        } else {
+          gw_sample(m, ls, so, mg->length, d->gY, zY, yY);
+          gw_sample(m, ls, so, mg->length, d->gV, zV, yV);
+          if (with_acc && d->gA) gw_sample(m, ls, so, mg->length, d->gA, zA, yA);
+        }
         wz[0] = -zY[0];
         wy[0] = -yY[0];
         wz[1] = -(zY[1] * sd + zV[0]);
         wy[1] = -(yY[1] * sd + yV[0]);
         if (with_acc && d->gA) {
-          gw_sample(m, ls, so, mg->length, d->gA, zA, yA);
           wz[2] = -(zY[2] * sd * sd + zY[1] * sdd + 2 * sd * zV[1] + zA[0]);
           wy[2] = -(yY[2] * sd * sd + yY[1] * sdd + 2 * sd * yV[1] + yA[0]);
         }

@@ -197,6 +197,21 @@ int mg_struct_sample(const mgStructure* st, int line, double s, double len, cons
   return MG_OK;
 }
 
+int mg_struct_sample3(const mgStructure* st, int line, double s, const double* Y,
+                      const double* V, const double* A, double z[3][3], double y[3][3]) {
+  if (line < 0 || line >= st->nline || !isfinite(s)) return MG_ERR_INPUT;
+  const double* const v[3] = {Y, V, A};
+  if (st->type->point3 && s >= 0.0 && s <= st->length) {
+    st->type->point3(st, line, s, v, z, y);
+    return MG_OK;
+  }
+  for (int k = 0; k < 3; k++) {
+    int r = mg_struct_sample(st, line, s, 0.0, v[k], z[k], y[k]);
+    if (r) return r;
+  }
+  return MG_OK;
+}
+
 int mg_struct_nout(const mgStructure* st) { return st->nout; }
 int mg_struct_output_find(const mgStructure* st, const char* name) {
   for (int k = 0; k < st->nout; k++)

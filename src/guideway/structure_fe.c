@@ -103,6 +103,24 @@ static void fe_point(const mgStructure* st, int line, double x, const double* Y,
   }
 }
 
+/* fe_point of three DOF vectors (displacement, velocity, acceleration):
+ * one element search and one set of shape-function coefficients */
+static void fe_point3(const mgStructure* st, int line, double x, const double* const Y[3],
+                      double z[3][3], double y[3][3]) {
+  int a = elem_of(st, x);
+  double cz[3][12], cy[3][12], u[12];
+  fe_coeffs(st, line, a, x, cz, cy);
+  for (int v = 0; v < 3; v++) {
+    fe_gather(st, a, Y[v], u);
+    for (int d = 0; d < 3; d++) {
+      double zz = 0.0, yy = 0.0;
+      for (int k = 0; k < 12; k++) zz += cz[d][k] * u[k], yy += cy[d][k] * u[k];
+      z[v][d] = zz;
+      y[v][d] = yy;
+    }
+  }
+}
+
 /* 3-point Gauss-Legendre: exact for the cubic fields */
 static const double gx[3] = {-0.7745966692414834, 0.0, 0.7745966692414834};
 static const double gw[3] = {0.5555555555555556, 0.8888888888888888, 0.5555555555555556};
@@ -151,8 +169,8 @@ static void fe_load_uniform(const mgStructure* st, int line, double x1, double x
   }
 }
 
-const mgStructType mg_struct_type_fe = {"fe_girder", fe_point, fe_integral, fe_load_point,
-                                        fe_load_uniform};
+const mgStructType mg_struct_type_fe = {"fe_girder", fe_point, fe_integral, fe_point3,
+                                        fe_load_point, fe_load_uniform};
 
 /* ---------------------------------------------------------------- compile */
 

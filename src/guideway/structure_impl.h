@@ -16,6 +16,9 @@ typedef struct mgStructType {
   // integral over [x1, x2] of the line displacement (vertical *iz, lateral *iy)
   void (*integral)(const mgStructure* st, int line, double x1, double x2, const double* Y,
                    double* iz, double* iy);
+  // point() of three DOF vectors at once (NULL: three point() calls)
+  void (*point3)(const mgStructure* st, int line, double x, const double* const Y[3],
+                 double z[3][3], double y[3][3]);
   // add the force of a point load at x
   void (*load_point)(const mgStructure* st, int line, double x, double Fz, double Fy, double* f);
   // add the force of a uniform load (N/m) over [x1, x2]

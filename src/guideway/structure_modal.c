@@ -85,8 +85,7 @@ static void modal_load_uniform(const mgStructure* st, int line, double x1, doubl
   }
 }
 
-const mgStructType mg_struct_type_modal = {"modal_spans", modal_point, modal_integral,
-                                           modal_load_point, modal_load_uniform};
+const mgStructType mg_struct_type_modal = {"modal_spans", modal_point, modal_integral, NULL, modal_load_point, modal_load_uniform};
 
 static int cmp_freq(const void* a, const void* b) {
   double x = *(const double*)a, y = *(const double*)b;

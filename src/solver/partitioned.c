@@ -236,12 +236,17 @@ static int pim_setup(const mgModel* m, mgData* d, Part* p, double dt, char* msg,
       double ci = c[bk->xs[i]];
       Bb[(size_t)(mm - 1) * nn + i] = fabs(ci) < 1e-9 ? 0.0 : ci;
     }
-    /* same matrices as an earlier block? (the constant column may differ) */
+    /* the same matrices as an earlier block (identical cars) up to the
+     * round-off of the differences (1e-12 of the largest entry)? */
+    double amax = 0, bmax = 0;
+    for (int q = 0; q < nn * nn; q++) amax = fmax(amax, fabs(Ab[q]));
+    for (int q = 0; q < nn * mm; q++) bmax = fmax(bmax, fabs(Bb[q]));
     for (int e = 0; e < b && !bk->pim; e++) {
       PimBlock* o = &p->blk[e];
       if (!o->owner || o->n != nn || o->nu != mm) continue;
-      int same = memcmp(keepA[e], Ab, (size_t)nn * nn * sizeof(double)) == 0 &&
-                 memcmp(keepB[e], Bb, (size_t)nn * mm * sizeof(double)) == 0;
+      int same = 1;
+      for (int q = 0; q < nn * nn && same; q++) same = fabs(keepA[e][q] - Ab[q]) <= 1e-12 * amax;
+      for (int q = 0; q < nn * mm && same; q++) same = fabs(keepB[e][q] - Bb[q]) <= 1e-12 * bmax;
       if (same) bk->pim = o->pim;
     }
     if (bk->pim) continue;
@@ -292,7 +297,8 @@ done:
   return st;
 }
 
-/* x_n+1 = x_lin + Phi dx + G0 u0 + G1 (u1 - u0) per block */
+/* x_n+1 = x_lin + Phi dx + G0 u0 + G1 (u1 - u0) per block (one dgemv pass
+ * per block: faster here than a dgemm over the blocks sharing an exponential) */
 static void pim_advance(const Part* p, const double* xn, double* x) {
   for (int b = 0; b < p->nblk; b++) {
     const PimBlock* bk = &p->blk[b];
@@ -483,7 +489,7 @@ int mg_simulate_partitioned(const mgModel* m, mgData* d, const mgSimOptions* opt
       d->gY = p->Yg;
       d->gV = p->Vg;
       d->gA = p->Ag;
-      if (mg_eval(m, d, t1, d->x, d->xdot) < 0) {
+      if (mg_eval_magnet_loads(m, d, t1, d->x) < 0) {
         snprintf(msg, msgsz, "t = %.6g s: model evaluation failed", t1);
         status = MG_ERR_CALLBACK;
         break;

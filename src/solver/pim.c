@@ -243,3 +243,4 @@ int mg_pim_step(const mgPim* p, const double* x, const double* u0, const double*
   }
   return MG_OK;
 }
+

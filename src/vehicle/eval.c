@@ -167,6 +167,15 @@ static int magnet_derivs(const mgModel* m, mgData* d, double t, const double* x,
   return 0;
 }
 
+int mg_eval_magnet_loads(const mgModel* m, mgData* d, double t, const double* x) {
+  d->t = t;
+  mg_guideway_vehicles(m, d, t);
+  mg_guideway_inputs(m, d, 0);
+  int r = magnet_forces(m, d, t, x);
+  if (r) return r;
+  return m->st ? mg_guideway_loads(m, d, d->st_f) : 0;
+}
+
 int mg_eval(const mgModel* m, mgData* d, double t, const double* x, double* xdot) {
   const mgSpec* s = m->spec;
   int nd = m->ndof;
