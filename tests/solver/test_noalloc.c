@@ -13,27 +13,7 @@
 #include "maglev/sim.h"
 #include "maglev/status.h"
 
-#if defined(__GLIBC__) && !defined(__SANITIZE_ADDRESS__)
-#define MG_COUNT_ALLOC 1
-extern void* __libc_malloc(size_t n);
-extern void* __libc_calloc(size_t n, size_t s);
-extern void* __libc_realloc(void* p, size_t n);
-static volatile long nalloc = 0;
-void* malloc(size_t n) {
-  nalloc++;
-  return __libc_malloc(n);
-}
-void* calloc(size_t n, size_t s) {
-  nalloc++;
-  return __libc_calloc(n, s);
-}
-void* realloc(void* p, size_t n) {
-  nalloc++;
-  return __libc_realloc(p, n);
-}
-#else
-static volatile long nalloc = 0;
-#endif
+#include "alloc_count.h"
 
 typedef struct {
   long samples, at10, last;
@@ -44,8 +24,8 @@ static int sample(const mgModel* m, const mgData* d, void* ctx) {
   (void)d;
   Count* c = ctx;
   c->samples++;
-  if (c->samples == 10) c->at10 = nalloc;
-  c->last = nalloc;
+  if (c->samples == 10) c->at10 = mg_nalloc;
+  c->last = mg_nalloc;
   return 0;
 }
 
@@ -86,11 +66,11 @@ static void loop(const char* label, const char* path, int nset, const char** set
   printf("SKIP %s (allocator owned by the sanitizer)\n", what);
 #endif
   /* 10 000 evaluations of the equations */
-  long before = nalloc;
+  long before = mg_nalloc;
   for (int i = 0; i < 10000; i++) mg_eval(m, d, 0.001 * i, d->x, d->xdot);
   snprintf(what, sizeof(what), "%s: allocations in 10000 evaluations", label);
 #ifdef MG_COUNT_ALLOC
-  check_abs(what, (double)(nalloc - before), 0, 0);
+  check_abs(what, (double)(mg_nalloc - before), 0, 0);
 #else
   (void)before;
 #endif

@@ -14,25 +14,7 @@
 
 /* allocation counter: interpose malloc & co. (glibc, not under ASan, which
  * owns the allocator) so that the step can be checked to allocate nothing */
-#if defined(__GLIBC__) && !defined(__SANITIZE_ADDRESS__)
-#define MG_COUNT_ALLOC 1
-extern void* __libc_malloc(size_t n);
-extern void* __libc_calloc(size_t n, size_t s);
-extern void* __libc_realloc(void* p, size_t n);
-static volatile long nalloc = 0;
-void* malloc(size_t n) {
-  nalloc++;
-  return __libc_malloc(n);
-}
-void* calloc(size_t n, size_t s) {
-  nalloc++;
-  return __libc_calloc(n, s);
-}
-void* realloc(void* p, size_t n) {
-  nalloc++;
-  return __libc_realloc(p, n);
-}
-#endif
+#include "alloc_count.h"
 
 /* largest |a - b| over k entries, divided by the largest |b| */
 static double relmax(size_t k, const double* a, const double* b) {
@@ -294,17 +276,17 @@ static void test_no_alloc(void) {
   for (int i = 0; i < n; i++) A[i * n + i] -= 2.0;
   for (int k = 0; k < n * m; k++) B[k] = urand();
   mgPim* p = NULL;
-  long c0 = nalloc;
+  long c0 = mg_nalloc;
   mg_pim_create(n, m, &p);
-  check_true("allocation counter sees mg_pim_create", nalloc - c0 >= 5);
+  check_true("allocation counter sees mg_pim_create", mg_nalloc - c0 >= 5);
   mg_pim_setup(p, A, B, 0.01, NULL);
   double x[50] = {1.0}, xn[50], u0[3] = {0.1, 0.2, 0.3}, u1[3] = {0.2, 0.1, 0.0}, work[3];
   mg_pim_step(p, x, u0, u1, xn, work); /* warm-up: BLAS initialisation */
-  long before = nalloc;
+  long before = mg_nalloc;
   for (int s = 0; s < 10000; s++) {
     mg_pim_step(p, (s & 1) ? xn : x, u0, u1, (s & 1) ? x : xn, work);
   }
-  long count = nalloc - before;
+  long count = mg_nalloc - before;
   check_abs("allocations in 10000 steps", (double)count, 0, 0);
   mg_pim_free(p);
   free(A);
