@@ -15,6 +15,7 @@
 #include <string.h>
 
 #include "check.h"
+#include "sim_trace.h"
 #include "maglev/model.h"
 #include "maglev/sim.h"
 #include "maglev/status.h"
@@ -49,28 +50,6 @@ static double fryba_mid(double t, double v) {
   return sum;
 }
 
-typedef struct {
-  int n, cap, nch;
-  int ch[4];
-  double* t;
-  double* v[4];
-} Trace;
-
-static int record(const mgModel* m, const mgData* d, void* ctx) {
-  Trace* tr = ctx;
-  if (tr->n == tr->cap) return 1;
-  tr->t[tr->n] = d->t;
-  for (int k = 0; k < tr->nch; k++) tr->v[k][tr->n] = mg_channel_value(m, d, tr->ch[k]);
-  tr->n++;
-  return 0;
-}
-
-static void trace_free(Trace* tr) {
-  free(tr->t);
-  for (int k = 0; k < 4; k++) free(tr->v[k]);
-  memset(tr, 0, sizeof(*tr));
-}
-
 /* run a model with the given coupling; record up to 4 channels */
 static int run(const char* path, int nset, const char** set, int coupling, int vehint, double dt,
                const char* const* chans, int nch, Trace* tr, mgSimStats* st) {
@@ -88,28 +67,9 @@ static int run(const char* path, int nset, const char** set, int coupling, int v
     printf("FAIL compile %s: %s\n", path, err);
     return -1;
   }
-  memset(tr, 0, sizeof(*tr));
-  tr->nch = nch;
-  for (int k = 0; k < nch; k++) {
-    tr->ch[k] = -1;
-    for (int c = 0; c < m->nchan; c++)
-      if (strcmp(m->chan[c].name, chans[k]) == 0) tr->ch[k] = c;
-    if (tr->ch[k] < 0) {
-      printf("FAIL no channel %s\n", chans[k]);
-      mg_model_free(m);
-      return -1;
-    }
-  }
-  mgData* d = mg_data_create(m);
-  mgSimOptions o = mg_sim_options_default(m);
-  tr->cap = (int)(o.t1 * o.rate) + 16;
-  tr->t = malloc((size_t)tr->cap * sizeof(double));
-  for (int k = 0; k < nch; k++) tr->v[k] = malloc((size_t)tr->cap * sizeof(double));
   char msg[512];
-  int r = mg_simulate(m, d, &o, record, tr, st, msg, sizeof(msg));
-  if (r < 0) printf("run %s: %s: %s\n", path, mg_status_key(r), msg);
-  mg_data_free(d);
-  mg_model_free(m);
+  int r = trace_run(m, chans, nch, tr, st, msg, sizeof(msg));
+  if (r < 0) printf("run %s: %s: %s\n", path, r == -100 ? "no channel" : mg_status_key(r), msg);
   return r;
 }
 

@@ -14,6 +14,7 @@
 #include <string.h>
 
 #include "check.h"
+#include "sim_trace.h"
 #include "maglev/model.h"
 #include "maglev/sim.h"
 #include "maglev/status.h"
@@ -23,28 +24,6 @@
 
 enum { NCH = 3 };
 static const char* const chans[NCH] = {"beam.under.span", "beam.under.z", "mass.az"};
-
-typedef struct {
-  int n, cap;
-  int ch[NCH];
-  double* t;
-  double* v[NCH];
-} Trace;
-
-static int record(const mgModel* m, const mgData* d, void* ctx) {
-  Trace* tr = ctx;
-  if (tr->n == tr->cap) return 1;
-  tr->t[tr->n] = d->t;
-  for (int k = 0; k < NCH; k++) tr->v[k][tr->n] = mg_channel_value(m, d, tr->ch[k]);
-  tr->n++;
-  return 0;
-}
-
-static void trace_free(Trace* tr) {
-  free(tr->t);
-  for (int k = 0; k < NCH; k++) free(tr->v[k]);
-  memset(tr, 0, sizeof(*tr));
-}
 
 /* run the model: ring (3 spans) or nexplicit explicit spans */
 static int run(int ring, int nspans, int coupling, Trace* tr, mgSimStats* st, char* msg,
@@ -78,26 +57,8 @@ static int run(int ring, int nspans, int coupling, Trace* tr, mgSimStats* st, ch
     printf("FAIL compile: %s\n", err);
     return -1;
   }
-  for (int k = 0; k < NCH; k++) {
-    tr->ch[k] = -1;
-    for (int c = 0; c < m->nchan; c++)
-      if (strcmp(m->chan[c].name, chans[k]) == 0) tr->ch[k] = c;
-    if (tr->ch[k] < 0) {
-      printf("FAIL no channel %s\n", chans[k]);
-      mg_model_free(m);
-      return -1;
-    }
-  }
-  mgData* d = mg_data_create(m);
-  mgSimOptions o = mg_sim_options_default(m);
-  tr->cap = (int)(o.t1 * o.rate) + 16;
-  tr->t = malloc((size_t)tr->cap * sizeof(double));
-  for (int k = 0; k < NCH; k++) tr->v[k] = malloc((size_t)tr->cap * sizeof(double));
-  msg[0] = 0;
-  int r = mg_simulate(m, d, &o, record, tr, st, msg, msgsz);
+  int r = trace_run(m, chans, NCH, tr, st, msg, msgsz);
   if (r < 0 && extra_magnet_x == 0) printf("run: %s: %s\n", mg_status_key(r), msg);
-  mg_data_free(d);
-  mg_model_free(m);
   return r;
 }
 

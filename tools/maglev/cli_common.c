@@ -33,6 +33,19 @@ int mg_cli_take_set(int argc, char** argv, int* i, mgCliModelOpts* o) {
   return 1;
 }
 
+int mg_cli_take_model(const char* cmd, const char* arg, mgCliModelOpts* o) {
+  if (arg[0] == '-') {
+    fprintf(stderr, "maglev %s: unknown or incomplete option '%s'\n", cmd, arg);
+    return -1;
+  }
+  if (o->model) {
+    fprintf(stderr, "maglev %s: only one MODEL\n", cmd);
+    return -1;
+  }
+  o->model = arg;
+  return 0;
+}
+
 int mg_cli_double(const char* opt, const char* s, double* out) {
   char* end = NULL;
   double v = s ? strtod(s, &end) : 0;

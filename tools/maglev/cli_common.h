@@ -17,6 +17,10 @@ typedef struct mgCliModelOpts {
  * malformed value print an error and return -1; otherwise return 0. */
 int mg_cli_take_set(int argc, char** argv, int* i, mgCliModelOpts* o);
 
+/* An argument that is not a known option of command `cmd`: the MODEL
+ * (only one), else an unknown option. Prints the error; returns 0 or -1. */
+int mg_cli_take_model(const char* cmd, const char* arg, mgCliModelOpts* o);
+
 /* Parse a double option value; prints an error and returns -1 if malformed. */
 int mg_cli_double(const char* opt, const char* s, double* out);
 

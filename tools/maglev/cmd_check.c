@@ -65,15 +65,7 @@ int cmd_check(int argc, char** argv) {
       help();
       return MG_EXIT_OK;
     }
-    if (argv[i][0] == '-') {
-      fprintf(stderr, "maglev check: unknown option '%s'\n", argv[i]);
-      return MG_EXIT_USAGE;
-    }
-    if (o.model) {
-      fprintf(stderr, "maglev check: only one MODEL\n");
-      return MG_EXIT_USAGE;
-    }
-    o.model = argv[i];
+    if (mg_cli_take_model("check", argv[i], &o)) return MG_EXIT_USAGE;
   }
   if (!o.model) {
     fprintf(stderr, "usage: maglev check MODEL [--set name=value]...\n");

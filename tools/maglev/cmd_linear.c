@@ -126,14 +126,8 @@ int cmd_linear(int argc, char** argv) {
       locus_out = argv[++i];
     } else if (!strcmp(a, "--plot") && v) {
       plot = argv[++i];
-    } else if (a[0] == '-') {
-      fprintf(stderr, "maglev linear: unknown or incomplete option '%s'\n", a);
+    } else if (mg_cli_take_model("linear", a, &o)) {
       return MG_EXIT_USAGE;
-    } else if (o.model) {
-      fprintf(stderr, "maglev linear: only one MODEL\n");
-      return MG_EXIT_USAGE;
-    } else {
-      o.model = a;
     }
   }
   if (!o.model) {

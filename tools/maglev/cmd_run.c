@@ -50,14 +50,8 @@ int cmd_run(int argc, char** argv) {
       if (mg_cli_double(a, argv[++i], &duration) || duration <= 0) return MG_EXIT_USAGE;
     } else if (strcmp(a, "--rate") == 0 && i + 1 < argc) {
       if (mg_cli_double(a, argv[++i], &rate) || rate <= 0) return MG_EXIT_USAGE;
-    } else if (a[0] == '-') {
-      fprintf(stderr, "maglev run: unknown or incomplete option '%s'\n", a);
+    } else if (mg_cli_take_model("run", a, &o)) {
       return MG_EXIT_USAGE;
-    } else if (o.model) {
-      fprintf(stderr, "maglev run: only one MODEL\n");
-      return MG_EXIT_USAGE;
-    } else {
-      o.model = a;
     }
   }
   if (!o.model) {

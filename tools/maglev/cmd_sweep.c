@@ -454,14 +454,8 @@ int cmd_sweep(int argc, char** argv) {
     } else if (!strcmp(a, "--rate") && v) {
       i++;
       if (mg_cli_double(a, v, &rate) || !(rate > 0)) rc = MG_EXIT_USAGE;
-    } else if (a[0] == '-') {
-      fprintf(stderr, "maglev sweep: unknown or incomplete option '%s'\n", a);
+    } else if (mg_cli_take_model("sweep", a, &o)) {
       rc = MG_EXIT_USAGE;
-    } else if (o.model) {
-      fprintf(stderr, "maglev sweep: only one MODEL\n");
-      rc = MG_EXIT_USAGE;
-    } else {
-      o.model = a;
     }
   }
   if (rc != MG_EXIT_OK) goto done;
