@@ -10,16 +10,10 @@
 
 static const mgParamTable empty_params = {0, 0, NULL, NULL};
 
-/* number at map[key]: 0 set, 1 absent, -1 error */
+/* number at map[key]: 0 set, 1 absent, -1 error (io/ynode.h) */
 static int get_num(mgYNode* map, const char* key, const mgParamTable* params, double* out,
                    char* err, size_t errsz) {
-  mgYNode* nd = mg_ymap_get(map, key);
-  if (!nd) return 1;
-  if (nd->kind != MG_YSCALAR) return mg_yerr(nd, key, err, errsz, "expected a number");
-  char msg[256];
-  if (mg_expr_eval(nd->str, params, out, msg, sizeof(msg)))
-    return mg_yerr(nd, key, err, errsz, "%s", msg);
-  return 0;
+  return mg_ymap_num(map, key, params, out, err, errsz);
 }
 
 static int get_int(mgYNode* map, const char* key, const mgParamTable* params, int* out,

@@ -74,4 +74,11 @@ int mg_yerr_key(const mgYNode* map, const char* key, char* err, size_t errsz,
 #endif
     ;
 
+struct mgParamTable;
+
+/* Number at map[key] (a number or an expression of params, NULL: none):
+ * 0 set, 1 absent, -1 error with `file:line:col: key: message` in err. */
+int mg_ymap_num(mgYNode* map, const char* key, const struct mgParamTable* params, double* out,
+                char* err, size_t errsz);
+
 #endif
