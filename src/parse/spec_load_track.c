@@ -174,10 +174,13 @@ static int track_irregularities(mgLoad* L, mgYNode* map) {
   return 0;
 }
 
-/* the alignment at every magnet point (docs/longitudinal.md) */
+/* the alignment at every magnet point (docs/longitudinal.md): on by default
+ * when the track has a geometry */
 static int track_geometry_at_magnets(mgLoad* L, mgYNode* map) {
   mgSpecTrack* tr = &L->spec->track;
-  if (mg_load_bool(L, map, "geometry_at_magnets", 0, &tr->geometry_at_magnets)) return -1;
+  int has_geometry = mg_ymap_find(map, "geometry") >= 0;
+  if (mg_load_bool(L, map, "geometry_at_magnets", has_geometry, &tr->geometry_at_magnets))
+    return -1;
   if (tr->geometry_at_magnets && mg_ymap_find(map, "geometry") < 0)
     return mg_yerr_key(map, "geometry_at_magnets", L->err, MG_LOAD_ERRSZ,
                        "the track has no geometry to evaluate at the magnets");
