@@ -210,6 +210,14 @@ if cars:
         a.grid(alpha=0.3)
     save(fig, "cme_fig13.png")
 
-with open(os.path.join(FIG, "cme_numbers.json"), "w") as f:
+# keep the numbers of the parts not redone (e.g. the speed study when only
+# hist and cars were run)
+path = os.path.join(FIG, "cme_numbers.json")
+if os.path.exists(path):
+    with open(path) as f:
+        old = json.load(f)
+    old.update(NUM)
+    NUM = old
+with open(path, "w") as f:
     json.dump(NUM, f, indent=1, sort_keys=True)
 print(json.dumps(NUM, indent=1, sort_keys=True))
