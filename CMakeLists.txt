@@ -9,6 +9,7 @@ option(MAGLEV_WITH_HDF5 "HDF5 output (--format hdf5) through libhdf5 (serial)" O
 option(MAGLEV_WITH_MATIO "MATLAB .mat output (--format mat) through libmatio" ON)
 option(MAGLEV_BUILD_PYTHON "Build the Python module maglev (cffi, numpy)" ON)
 option(MAGLEV_IO_MODULE "Plotting (PLplot), HDF5 and MAT output in libmaglev_io.so, loaded on first use" ON)
+option(MAGLEV_LONG_TESTS "Register the long studies (tests/long, ctest label long: ctest -L long)" OFF)
 
 set(CMAKE_C_STANDARD 11)
 set(CMAKE_C_STANDARD_REQUIRED ON)

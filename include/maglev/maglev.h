@@ -13,6 +13,8 @@
 #define MAGLEV_MAGLEV_H
 
 #include "maglev/band.h"
+#include "maglev/comfort.h"
+#include "maglev/comfort_run.h"
 #include "maglev/control.h"
 #include "maglev/data.h"
 #include "maglev/equilibrium.h"
@@ -23,6 +25,7 @@
 #include "maglev/magnet.h"
 #include "maglev/magnet_theory.h"
 #include "maglev/model.h"
+#include "maglev/modes_named.h"
 #include "maglev/newmark.h"
 #include "maglev/pim.h"
 #include "maglev/plot.h"
@@ -30,8 +33,10 @@
 #include "maglev/results.h"
 #include "maglev/sim.h"
 #include "maglev/spec.h"
+#include "maglev/statespace.h"
 #include "maglev/status.h"
 #include "maglev/structure.h"
+#include "maglev/struct_modes.h"
 #include "maglev/suggest.h"
 #include "maglev/timings.h"
 #include "maglev/track_geometry.h"

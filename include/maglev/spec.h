@@ -114,6 +114,16 @@ typedef struct mgSpecContact {
   mgSrcLoc loc;
 } mgSpecContact;
 
+/* A comfort point: a named point fixed to a body whose accelerations are
+ * output channels (NAME.ax, .ay, .az) and whose ride-comfort indices
+ * (comfort.h) are evaluated per run (docs/comfort.md, "Comfort points"). */
+typedef struct mgSpecComfort {
+  char name[MG_NAME_MAX];
+  int body;
+  double point[3];        /* m, the point in the body frame from its CG */
+  mgSrcLoc loc;
+} mgSpecComfort;
+
 /* zero, constant, profile: prescribed chainage (seed 004 §29.8.5); free: the
  * chainage and the speed are states driven by forces (longitudinal.h) */
 typedef enum mgtSpeedMode {
@@ -213,6 +223,11 @@ typedef struct mgSpecScenario {
   char** channel;         /* (nchannel) */
   mgSrcLoc* channel_loc;  /* (nchannel) where each pattern is written */
   unsigned format;        /* output file formats (MG_FORMAT_* of recorder.h), 0: CSV */
+  double comfort_settle;  /* s, initial time not evaluated by the comfort indices (0) */
+  double comfort_window;  /* s, moving window of the unweighted peak and r.m.s. (1) */
+  int start_equilibrium;  /* 1: start every vehicle in its static equilibrium on the track
+                             under it at t0 (irregularities, guideway deflection) */
+  double settle_time;     /* s, run from t0 - settle_time (vehicles that far behind), record from t0 (0) */
   mgSrcLoc loc;
 } mgSpecScenario;
 
@@ -283,6 +298,8 @@ typedef struct mgSpec {
   mgSpecMagnet* mag;
   int ncontact;
   mgSpecContact* contact;
+  int ncomfort;
+  mgSpecComfort* comfort; /* (ncomfort) comfort points */
   int ngroup;             /* top-level include instances (cars) */
   char (*group_name)[MG_NAME_MAX]; /* (ngroup) their prefixes without the final '.' */
   int nvehicle;

@@ -92,6 +92,11 @@ int mg_plot_write_panels(const char* path, const char* title, int npanel,
   return m ? m->plot_write_panels(path, title, npanel, panel, err, errsz) : -1;
 }
 
+int mg_mat_write(const char* path, int nvar, const mgMatVar* v, char* err, size_t errsz) {
+  const mgIoModule* m = module(err, errsz);
+  return m ? m->mat_write(path, nvar, v, err, errsz) : -1;
+}
+
 static int write_h5(const char* path, const mgResultsData* r, char* err, size_t errsz) {
   const mgIoModule* m = module(err, errsz);
   return m ? m->hdf5->write(path, r, err, errsz) : -1;

@@ -3,7 +3,8 @@
  * command that neither plots nor writes those formats does not load them
  * (and their ~45 dependent libraries) at start-up. The module exports one
  * table; src/io/io_load.c loads it on first use (dlopen) and forwards
- * mg_plot_write, mg_plot_write_panels and the HDF5/MAT writers to it.
+ * mg_plot_write, mg_plot_write_panels, the HDF5/MAT writers and
+ * mg_mat_write to it.
  * With -DMAGLEV_IO_MODULE=OFF these files are linked into libmaglev as
  * before and neither this table nor the loader is built. */
 #ifndef MAGLEV_IO_MODULE_H
@@ -11,8 +12,9 @@
 
 #include "io/results_writer.h"
 #include "maglev/plot.h"
+#include "maglev/results.h"
 
-#define MG_IO_MODULE_ABI 1
+#define MG_IO_MODULE_ABI 2
 #define MG_IO_MODULE_FILE "libmaglev_io.so"
 #define MG_IO_MODULE_SYMBOL "mg_io_module_table"
 
@@ -24,6 +26,7 @@ typedef struct mgIoModule {
                            const mgPlotPanel* panel, char* err, size_t errsz);
   const mgResultsWriter* hdf5;
   const mgResultsWriter* mat;
+  int (*mat_write)(const char* path, int nvar, const mgMatVar* v, char* err, size_t errsz);
 } mgIoModule;
 
 #endif
