@@ -102,6 +102,7 @@ typedef struct mgModelOptions {
   double gravity;         /* m/s^2 */
   double stop_kinetic;    /* J; > 0: stop when the kinetic energy falls below it */
   double stop_min_time;   /* s, earliest time of that stop */
+  int stop_on_touchdown;  /* 1: a contact point touching down ends the run (contact_touchdown) */
   unsigned format;        /* output file formats (MG_FORMAT_* of recorder.h), 0: CSV */
   double comfort_settle;  /* s, initial time the comfort indices skip */
   double comfort_window;  /* s, moving window of the unweighted peak and r.m.s. */

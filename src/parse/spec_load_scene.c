@@ -104,7 +104,8 @@ int mg_load_speed(mgLoad* L, mgYNode* node, mgSpecVehicle* veh) {
 static const char* const scenario_keys[] = {"duration",      "rate",   "gravity",
                                             "speed",         "x0",     "stop_kinetic_energy",
                                             "stop_min_time", "output", "format", "comfort",
-                                            "start",         "settle_time", NULL};
+                                            "start",         "settle_time", "stop_on_touchdown",
+                                            NULL};
 static const char* const comfort_opt_keys[] = {"settle", "window", NULL};
 static const char* const start_names[] = {"nominal", "equilibrium", NULL};
 
@@ -121,7 +122,8 @@ int mg_load_scenario(mgLoad* L, mgYNode* node, mgSpecVehicle* defveh) {
       mg_load_num(L, node, "gravity", g, 0, "scenario", &sc->gravity) ||
       mg_load_num(L, node, "stop_kinetic_energy", 0, MG_LD_NONNEG, "scenario", &sc->stop_kinetic) ||
       mg_load_num(L, node, "stop_min_time", 0, MG_LD_NONNEG, "scenario", &sc->stop_min_time) ||
-      mg_load_num(L, node, "x0", 0, 0, "scenario", &defveh->x0))
+      mg_load_num(L, node, "x0", 0, 0, "scenario", &defveh->x0) ||
+      mg_load_bool(L, node, "stop_on_touchdown", 0, &sc->stop_on_touchdown))
     return -1;
   if (mg_ymap_find(node, "gravity") < 0) { /* the default follows the parameter g */
     mgBindDest d = {MG_BR_SPEC, MG_BK_PLAIN, 0, (int)offsetof(mgSpec, scenario.gravity), -1, -1,
@@ -212,11 +214,11 @@ int mg_load_vehicle(mgLoad* L, mgYNode* m, int index) {
   mg_load_context(ctx, sizeof(ctx), "vehicle", name, index);
   if (mg_load_keys(L, m, vehicle_keys, ctx)) return -1;
   if (!nn) return mg_yerr(m, "name", L->err, MG_LOAD_ERRSZ, "required key missing in %s", ctx);
-  for (int i = 0; i < s->nvehicle; i++)
-    if (strcmp(s->vehicle[i].name, name) == 0)
-      return mg_yerr(nn, "name", L->err, MG_LOAD_ERRSZ, "duplicate vehicle name '%s'", name);
+  if (mg_load_name_find(L, MG_LN_VEHICLE, name) >= 0)
+    return mg_yerr(nn, "name", L->err, MG_LOAD_ERRSZ, "duplicate vehicle name '%s'", name);
   mgSpecVehicle* v = mg_load_grow((void**)&s->vehicle, &L->cap_vehicle, s->nvehicle, sizeof(*v));
   if (!v) return mg_yerr(m, "name", L->err, MG_LOAD_ERRSZ, "out of memory");
+  if (mg_load_name_add(L, MG_LN_VEHICLE, name, s->nvehicle, nn)) return -1;
   s->nvehicle++;
   memcpy(v->name, name, sizeof(name));
   v->loc = mg_load_loc(L, m);

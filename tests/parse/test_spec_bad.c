@@ -142,7 +142,7 @@ static const Case cases[] = {
      "comfort_opt_key.yaml:3:13: windw: unknown key in scenario.comfort (did you mean 'window'?)"},
     {"start_bad.yaml",
      "start_bad.yaml:3:10: start: unknown value 'equilibrum' (did you mean 'equilibrium'?)"},
-    {"missing.yaml", "missing.yaml: cannot open file"},
+    {"missing.yaml", "missing.yaml: cannot open file: No such file or directory"},
 };
 
 /* remove every occurrence of the data directory from a message */
