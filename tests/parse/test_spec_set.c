@@ -390,9 +390,21 @@ static void structural(void) {
   check_status("mg_spec_set(ncar = 2) refused", mg_spec_set(s, "ncar", 2, err, sizeof(err)),
                MG_ERR_INPUT);
   strip_dir(err);
-  check_str("the message names the repeat count", err,
-            "ncar: shapes the model: cme/double_line_3car_irregular.yaml:108:21: count uses it, "
-            "which a loaded spec cannot change (load the file again with --set ncar=...)");
+  /* the position of the first "count: ncar" in the file, found here */
+  int line = 0, col = 0;
+  FILE* f = fopen(MODELS "cme/double_line_3car_irregular.yaml", "r");
+  char buf[512];
+  for (int ln = 1; f && !line && fgets(buf, sizeof buf, f); ln++) {
+    char* p = strstr(buf, "count: ncar");
+    if (p) line = ln, col = (int)(p - buf) + 8;
+  }
+  if (f) fclose(f);
+  char want[512];
+  snprintf(want, sizeof want,
+           "ncar: shapes the model: cme/double_line_3car_irregular.yaml:%d:%d: count uses it, "
+           "which a loaded spec cannot change (load the file again with --set ncar=...)",
+           line, col);
+  check_str("the message names the repeat count", err, want);
   check_int("the spec keeps its bodies", s->nbody, nb);
   check_int("t_lead is not structural (it sets x0)",
             mg_spec_param_find(s, "t_lead", &st, err, sizeof(err)) == 1 && !st, 1);
