@@ -29,7 +29,7 @@ PARAMS = """\
 parameters:
   v: 100/3.6             # m/s, speed of both trains (sweep: --vary v=...)
   ncar: {ncar}               # cars per train (sweep: --vary ncar=1:8:8)
-  pitch: 16.194          # m, car pitch (first magnet to first magnet; seed 000 sec. 5.2: t_in = 0.583 s)
+{seed_line}  pitch: 16.194          # m, car pitch (first magnet to first magnet; seed 000 sec. 5.2: t_in = 0.583 s)
   x_front: 41/6          # m, first magnet ahead of the car centre (car.yaml: 2 p_mod + x_mag2)
   t_lead: {t_lead}              # s, first magnet this long before the bridge end at t = 0
                          # (irregular cases start in the static equilibrium on the irregular
@@ -94,7 +94,7 @@ IRR = """\
       irregularities:
         combine: components
         half_gauge: 1.0        # m, b_h = half the F-rail gauge of car.yaml (b_rail)
-        seed: {seed}
+        seed: seed
         line: {line}
         x0: -250               # covers 8 cars (127 m behind the first magnet) + 1 s settle at 160 km/h
         dx: 0.1
@@ -152,13 +152,15 @@ def scenario(title, ncar, double, irregular, t_end=12, mono=False, seed=2020,
     Iy_m = IY_M if Iy_m is None else Iy_m
     nm = 30 if mono else 0
     s = HEADER.format(title=title)
-    s += PARAMS.format(ncar=ncar, t_end=t_end, Iy_m=Iy_m, nmodes=nm, t_lead=0)
+    s += PARAMS.format(ncar=ncar, t_end=t_end, Iy_m=Iy_m, nmodes=nm, t_lead=0,
+                       seed_line=("  seed: %d             # irregularity seed, both lines (Monte Carlo: "
+                                  "maglev sweep --seeds N)\n" % seed) if irregular else "")
     s += "\n"
     lines = ""
     for k, name in enumerate(["left", "right", "axis", "deck"]):
         lines += "    - name: %s\n" % name
         if irregular and name in ("left", "right"):
-            lines += IRR.format(seed=seed, line=k)
+            lines += IRR.format(line=k)
     s += BRIDGE.format(lines=lines.rstrip("\n"))
     s += "\nvehicles:\n" + VEH_LEFT + (VEH_RIGHT if double else "")
     s += "\ninclude:\n" + INC.format(veh="left") + (INC.format(veh="right") if double else "")

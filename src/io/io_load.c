@@ -16,6 +16,7 @@
 #include <unistd.h>
 
 #include "io/io_module.h"
+#include "maglev/status.h"
 
 static const mgIoModule* g_mod;
 static char g_why[600];
@@ -95,6 +96,12 @@ int mg_plot_write_panels(const char* path, const char* title, int npanel,
 int mg_mat_write(const char* path, int nvar, const mgMatVar* v, char* err, size_t errsz) {
   const mgIoModule* m = module(err, errsz);
   return m ? m->mat_write(path, nvar, v, err, errsz) : -1;
+}
+
+int mg_tables_write_hdf5(const char* path, int ntab, const mgTable* tab, int nattr,
+                         const char* const* attr, char* err, size_t errsz) {
+  const mgIoModule* m = module(err, errsz);
+  return m ? m->tables_write_hdf5(path, ntab, tab, nattr, attr, err, errsz) : MG_ERR_IO;
 }
 
 static int write_h5(const char* path, const mgResultsData* r, char* err, size_t errsz) {

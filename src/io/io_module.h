@@ -4,7 +4,7 @@
  * (and their ~45 dependent libraries) at start-up. The module exports one
  * table; src/io/io_load.c loads it on first use (dlopen) and forwards
  * mg_plot_write, mg_plot_write_panels, the HDF5/MAT writers and
- * mg_mat_write to it.
+ * mg_mat_write and mg_tables_write_hdf5 (sweep.h5) to it.
  * With -DMAGLEV_IO_MODULE=OFF these files are linked into libmaglev as
  * before and neither this table nor the loader is built. */
 #ifndef MAGLEV_IO_MODULE_H
@@ -13,8 +13,9 @@
 #include "io/results_writer.h"
 #include "maglev/plot.h"
 #include "maglev/results.h"
+#include "maglev/table.h"
 
-#define MG_IO_MODULE_ABI 2
+#define MG_IO_MODULE_ABI 3
 #define MG_IO_MODULE_FILE "libmaglev_io.so"
 #define MG_IO_MODULE_SYMBOL "mg_io_module_table"
 
@@ -27,6 +28,8 @@ typedef struct mgIoModule {
   const mgResultsWriter* hdf5;
   const mgResultsWriter* mat;
   int (*mat_write)(const char* path, int nvar, const mgMatVar* v, char* err, size_t errsz);
+  int (*tables_write_hdf5)(const char* path, int ntab, const mgTable* tab, int nattr,
+                           const char* const* attr, char* err, size_t errsz);
 } mgIoModule;
 
 #endif
