@@ -69,4 +69,10 @@ if(MAGLEV_PYTHON_FOUND)
   else()
     message(WARNING "pytest not found for ${MAGLEV_PYTHON_EXECUTABLE} (python3-pytest): no Python tests")
   endif()
+# Long studies (label `long`, registered with -DMAGLEV_LONG_TESTS=ON, run by
+# `ctest -L long`): the full forms of tests whose short forms run above.
+if(MAGLEV_LONG_TESTS)
+  add_test(NAME tr08.test_tr08_compare_62s COMMAND test_tr08_compare 62
+           WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+  set_tests_properties(tr08.test_tr08_compare_62s PROPERTIES LABELS long TIMEOUT 7200)
 endif()

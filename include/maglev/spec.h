@@ -89,10 +89,13 @@ typedef struct mgSpecMagnet {
   int compensate_curve;   /* 1: v^2 kappa removed from the lateral acceleration feedback (seed 004 Fig. 29.45) */
   int compensate_gravity; /* 1: the gravity component of the sensor's roll removed (seed 004 Fig. 29.45) */
   double param[MG_MAGNET_PARAM_MAX]; /* model parameters, order of type->param */
+  int table_n[MG_MAGNET_TABLE_MAX];  /* rows of each table parameter, order of type->table (0: not given) */
+  double* table[MG_MAGNET_TABLE_MAX]; /* (table_n x type->table[t].ncol) row-major, owned; NULL: not given */
   const struct mgControllerType* ctrl; /* its controller (control.h), NULL: none */
   double ctrl_param[MG_CTRL_PARAM_MAX]; /* controller parameters, order of ctrl->param */
   mgSrcLoc loc;
   mgSrcLoc param_loc[MG_MAGNET_PARAM_MAX];
+  mgSrcLoc table_loc[MG_MAGNET_TABLE_MAX];
   mgSrcLoc ctrl_loc;                    /* the controller key, or the magnet */
   mgSrcLoc ctrl_param_loc[MG_CTRL_PARAM_MAX];
 } mgSpecMagnet;
@@ -180,13 +183,17 @@ typedef struct mgSpecTrack {
 
 /* CVODE BDF / Adams, or the fixed-step classical Runge-Kutta stepper (ARKODE
  * ERKStep, step solver.dt; monolithic coupling or rigid guideway) */
+/* bdf, adams: CVODE; rk4, rk2, rk3: fixed-step explicit Runge-Kutta
+ * (stepper_erk.c); erk: adaptive ARKODE ERKStep; exp: exponential Runge-Kutta */
 typedef enum mgtMethod {
   MG_METHOD_BDF = 0,   /* CVODE, backward differentiation formulas */
   MG_METHOD_ADAMS = 1, /* CVODE, Adams-Moulton */
   MG_METHOD_RK4 = 2,   /* ARKODE, classical RK4 at the fixed step dt */
   MG_METHOD_ERK = 3,   /* ARKODE, adaptive explicit Runge-Kutta (erk_order) */
   MG_METHOD_AUTO = 4,  /* chosen from the model (docs/model-format.md, solver) */
-  MG_METHOD_EXP = 5    /* exponential Runge-Kutta: exact linear structure block, step doubling */
+  MG_METHOD_EXP = 5,   /* exponential Runge-Kutta: exact linear structure block, step doubling */
+  MG_METHOD_RK2 = 6,   /* fixed-step explicit Runge-Kutta, order 2 (Heun) at dt */
+  MG_METHOD_RK3 = 7    /* fixed-step explicit Runge-Kutta, order 3 at dt */
 } mgtMethod;
 typedef enum mgtCoupling { MG_COUPLING_MONOLITHIC = 0, MG_COUPLING_PARTITIONED = 1 } mgtCoupling;
 typedef enum mgtVehicleIntegrator { MG_VEHINT_CVODE = 0, MG_VEHINT_PIM = 1 } mgtVehicleIntegrator;

@@ -204,8 +204,9 @@ int mg_sim_alloc(const mgModel* m, mgData* d, const mgSimOptions* opt, mgOutputF
   int partitioned = m->st && m->opt.solver.coupling == MG_COUPLING_PARTITIONED;
   int method = m->opt.solver.method == MG_METHOD_AUTO ? mg_sim_auto_method(m)
                                                        : m->opt.solver.method;
-  s->type = partitioned                     ? &mg_stepper_coupled
-            : method == MG_METHOD_RK4 ? &mg_stepper_erk
+  s->type = partitioned ? &mg_stepper_coupled
+            : method == MG_METHOD_RK4 || method == MG_METHOD_RK2 || method == MG_METHOD_RK3
+                ? &mg_stepper_erk
             : method == MG_METHOD_ERK ? &mg_stepper_erk_adaptive
             : method == MG_METHOD_EXP ? &mg_stepper_exp
                                       : &mg_stepper_cvode;
