@@ -25,11 +25,14 @@
 #include "maglev/status.h"
 #include "tr08_internal.h"
 
+#define MG_TR08_COARSE_MAXG 8 /* groups of the built-in cell path (more: the network) */
+
 struct mgTr08Coarse {
   mgTr08MagnetParams p;
   int group[64];
   mgBHCurve bh[2];
-  mgRelNet net;
+  mgRelNet net;                      /* the cells as one network (LAPACK path) */
+  mgTr08Cell cell[MG_TR08_COARSE_MAXG]; /* the cells one by one (built-in path) */
   double *neq, *R, *Ge, *L, *dpsi, *work, *force, *f1, *s1, *I1; /* ng or ng^2 each */
   double* mem;
 };
@@ -179,6 +182,9 @@ int mg_tr08_coarse_create(const mgTr08MagnetParams* p, mgTr08Coarse** out, char*
     n->len[b + 4] = 0.5 * p->tau;
   }
   mg_relnet_finish(n);
+  if (n->builtin && ng > MG_TR08_COARSE_MAXG) n->builtin = 0;
+  if (n->builtin)
+    for (int g = 0; g < ng; g++) mg_tr08_cell_init(&c->cell[g], p, c->bh, n->Le[5 * g + 1]);
 
   if (p->T_eddy > 0) {
     for (int g = 0; g < ng; g++) {
@@ -199,8 +205,48 @@ int mg_tr08_coarse_create(const mgTr08MagnetParams* p, mgTr08Coarse** out, char*
 
 const double* mg_tr08_coarse_eddy_conductance(const mgTr08Coarse* c) { return c->Ge; }
 
+/* mg_tr08_coarse_static by the cells one by one */
+static int cells_static(mgTr08Coarse* c, const double* cur, const double* s, mgTr08Result* r) {
+  int ng = c->p.ngroup, st = MG_OK;
+  for (int g = 0; g < ng; g++)
+    if (!(s[g] > 0)) return 1;
+  r->iterations = 0;
+  for (int g = 0; g < ng && st == MG_OK; g++) {
+    st = mg_tr08_cell_solve(&c->cell[g], &c->net, cur[g], s[g]);
+    if (c->cell[g].iterations > r->iterations) r->iterations = c->cell[g].iterations;
+  }
+  if (st != MG_OK) {
+    if (st < 0)
+      for (int g = 0; g < ng; g++) mg_tr08_cell_reset(&c->cell[g]);
+    return st;
+  }
+  double E = 0;
+  for (int g = 0; g < ng; g++) {
+    const mgTr08Cell* q = &c->cell[g];
+    r->force[g] = -c->neq[g] * 0.5 * q->dPg * q->F[1] * q->F[1];
+    E += c->neq[g] * (q->w[0] + q->w[1] + q->w[2] + q->w[3] + q->w[4]);
+    if (r->psi) r->psi[g] = c->neq[g] * q->turns * q->phi[0];
+  }
+  r->coenergy = E;
+  if (r->L || r->dpsi_ds) {
+    double* L = r->L ? r->L : c->L;
+    for (int k = 0; k < ng * ng; k++) {
+      L[k] = 0;
+      if (r->dpsi_ds) r->dpsi_ds[k] = 0;
+    }
+    for (int g = 0; g < ng; g++) {
+      double Lg, dg;
+      if ((st = mg_tr08_cell_sens(&c->cell[g], &Lg, &dg)) != MG_OK) return st;
+      L[g + g * ng] = c->neq[g] * Lg;
+      if (r->dpsi_ds) r->dpsi_ds[g + g * ng] = c->neq[g] * dg;
+    }
+  }
+  return MG_OK;
+}
+
 int mg_tr08_coarse_static(mgTr08Coarse* c, const double* cur, const double* s, mgTr08Result* r) {
   mgRelNet* n = &c->net;
+  if (n->builtin) return cells_static(c, cur, s, r);
   int st = mg_relnet_solve(n, cur, s);
   if (st != MG_OK) {
     if (st < 0) {

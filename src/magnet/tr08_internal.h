@@ -102,6 +102,47 @@ void mg_relnet_psi(const mgRelNet* n, double scale, double* psi);
  * if dpsi_ds is not NULL, dpsi_ds (nsrc x ngap, col-major) = scale dpsi/ds. */
 void mg_relnet_inductance(const mgRelNet* n, double scale, double* L, double* dpsi_ds);
 
+/* One group's three-node cell of the coarse model solved on its own
+ * (tr08_cell.c; node order b stator, a pole tip, c yoke; branches core, gap,
+ * leakage, stator, yoke): the built-in path of the coarse model. */
+typedef struct mgTr08Cell {
+  double turns;                  /* turns per full pole */
+  double A[5], len[5];           /* m^2, m: branch areas and lengths (iron; A[gap]: face) */
+  double Le;                     /* m, edge length of the gap face (fringing) */
+  double Pl;                     /* Wb/A, leakage permeance */
+  const mgBHCurve *iron, *stator;
+  double tol;
+  int maxit;
+  /* state and work */
+  double u[3];                   /* A, node potentials (b, a, c) */
+  double F[5], phi[5], G[5], w[5]; /* A, Wb, Wb/A, J: per branch at u */
+  double Pg, dPg;                /* Wb/A, Wb/(A m): gap permeance and d/ds at the gap */
+  double E;                      /* J, co-energy at u */
+  double d[3], l[2];             /* L D L^T factor of the Jacobian */
+  double Ix, sx;                 /* A, m: current and gap of the last solution */
+  int seg[3];                    /* last B-H segment of core, stator, yoke */
+  int fvalid;                    /* d, l factor a Jacobian near the last solution */
+  int cold;                      /* 1: u is no solution nearby */
+  int iterations;
+} mgTr08Cell;
+
+/* Set up the cell of a group whose gap face has edge length Le (m, per
+ * equivalent pole) from p and the compiled curves bh (iron, stator). */
+void mg_tr08_cell_init(mgTr08Cell* c, const mgTr08MagnetParams* p, const mgBHCurve bh[2],
+                       double Le);
+
+/* Forget the last solution (the next solve starts cold). */
+void mg_tr08_cell_reset(mgTr08Cell* c);
+
+/* Solve the cell at current cur (A) and gap s (m), with net's gap permeance
+ * (mu0, fringing, Carter). MG_OK, 1 (s <= 0), MG_ERR_NOCONVERGE,
+ * MG_ERR_LAPACK (Jacobian not positive definite), MG_ERR_NONFINITE. */
+int mg_tr08_cell_solve(mgTr08Cell* c, const mgRelNet* net, double cur, double s);
+
+/* After a solve: factor at the solution; the cell's inductance *L (H) and
+ * dpsi/ds (Wb/m), per equivalent pole. MG_OK or MG_ERR_LAPACK. */
+int mg_tr08_cell_sens(mgTr08Cell* c, double* L, double* dpsi_ds);
+
 /* Electrical right-hand side shared by both models (see the public header):
  * per group psidot = (U - R Im)/(1 + R Ge), Ic = Im + Ge psidot, and
  * L dIm = psidot - dpsi_ds sdot (L ng x ng SPD, dpsi_ds ng x ns). work: ng*ng.

@@ -1,8 +1,12 @@
-/* TR08 magnet kernels: the built-in banded Cholesky (MG_TR08_BUILTIN) gives
- * the results of LAPACK dpbtrf/dpbtrs (MG_TR08_LAPACK, the second method)
- * to round-off: forces, flux linkages, inductances and dpsi/ds of the fine
- * and coarse models at a saturating, unequal-gap point, and the right-hand
- * sides along 300 warm-started steps of a ride. */
+/* TR08 magnet kernels: the built-in path (MG_TR08_BUILTIN) gives the
+ * results of the LAPACK path (MG_TR08_LAPACK, the second method): forces,
+ * flux linkages, inductances and dpsi/ds of the fine and coarse models at a
+ * saturating, unequal-gap point (Newton tolerance 1e-13: to round-off), and
+ * the right-hand sides along 300 warm-started steps of a ride (the default
+ * tolerance 1e-10). Fine: the same banded Cholesky written out. Coarse: the
+ * groups' cells solved one by one (tr08_cell.c: its own Newton, tridiagonal
+ * L D L^T) against the cells as one network through dpbtrf/dpbtrs, so the
+ * ride differs by the Newton tolerance, not only by round-off. */
 #include <math.h>
 #include <stdio.h>
 
@@ -70,6 +74,35 @@ int main(void) {
     snprintf(what, sizeof what, "%s fine: 300 ride steps, built-in vs LAPACK (dIm/dt, forces)",
              bow ? "bow" : "standard");
     check_abs(what, worst, 0, 1e-9);
+    /* the same ride for the coarse model at the default tolerance */
+    mgTr08MagnetParams pc = p, qc = q;
+    pc.newton_tol = qc.newton_tol = 1e-10;
+    mgTr08Coarse *c1, *c2;
+    mg_tr08_coarse_create(&pc, &c1, err, sizeof err);
+    mg_tr08_coarse_create(&qc, &c2, err, sizeof err);
+    worst = 0;
+    double sg[3], sgd[3];
+    for (int n = 0; n < 300; n++) {
+      double t = 1e-3 * n;
+      for (int g = 0; g < ng; g++) {
+        sg[g] = 0.010 + 0.0015 * sin(31.4 * t + 1.13 * g);
+        sgd[g] = 0.0015 * 31.4 * cos(31.4 * t + 1.13 * g);
+        cur[g] = 22.9 + 2 * sin(17 * t + g);
+      }
+      mg_tr08_coarse_deriv(c1, cur, U, sg, sgd, dIa, Ia, fa);
+      mg_tr08_coarse_deriv(c2, cur, U, sg, sgd, dIb, Ib, fb);
+      for (int g = 0; g < ng; g++) {
+        worst = fmax(worst, fabs(dIb[g] - dIa[g]) / (fabs(dIa[g]) + 1));
+        worst = fmax(worst, rel(fb[g], fa[g]));
+        worst = fmax(worst, rel(Ib[g], Ia[g]));
+      }
+    }
+    snprintf(what, sizeof what,
+             "%s coarse: 300 ride steps, cells vs LAPACK network (dIm/dt, Ic, forces)",
+             bow ? "bow" : "standard");
+    check_abs(what, worst, 0, 1e-9);
+    mg_tr08_coarse_free(c1);
+    mg_tr08_coarse_free(c2);
     mg_tr08_fine_free(wa);
     mg_tr08_fine_free(wb);
     mg_tr08_coarse_free(ca);
