@@ -109,6 +109,7 @@ enum { MG_PROP_E_CONV = 0, MG_PROP_E_DRAWN, MG_PROP_E_RECOVERED, MG_PROP_E_LOSS,
   X(double, pt_beam, z.nmagpt, "m, structure displacement along the magnet axis")            \
   X(mgStructLoc, pt_loc, z.nmagpt, "each point located on its structure line (reused at one s)") \
   X(double, pt_rcache, 7 * z.nmagpt, "(nmagpt x 7) s and the two rail levels' (r, r', r'') there") \
+  X(double, pt_wacc, 4 * z.nmagpt, "(nmagpt x 4) m/s^2, the acceleration terms without the structure's") \
   /* forces and accelerations */                                                             \
   X(double, Q, z.ndof, "generalised force")                                                  \
   X(double, qacc, z.ndof, "generalised acceleration")                                        \

@@ -46,6 +46,8 @@ typedef struct mgPointMap {
   int dof[6];             /* generalised coordinate index of each root coordinate, -1 fixed */
   double P[18];           /* (3 x 6) row-major: point displacement = P . u_root */
   double R[18];           /* (3 x 6) row-major: body rotation = R . u_root */
+  int nfree;              /* number of free root coordinates (dof[j] >= 0) */
+  int free[6];            /* (nfree) their indices j, ascending: the columns the kernels visit */
 } mgPointMap;
 
 /* Kinds of output channels. */

@@ -47,6 +47,7 @@ void mg_point_map_make(const mgModel* m, int body, const double p[3], mgPointMap
     for (int j = 0; j < 6; j++) pm->dof[j] = -1;
     memset(pm->P, 0, sizeof(pm->P));
     memset(pm->R, 0, sizeof(pm->R));
+    pm->nfree = 0;
     return;
   }
   const double* T = &m->body_T[36 * body];
@@ -60,6 +61,9 @@ void mg_point_map_make(const mgModel* m, int body, const double p[3], mgPointMap
       pm->P[i * 6 + j] = pm->dof[j] >= 0 ? PT[i * 6 + j] : 0;
       pm->R[i * 6 + j] = pm->dof[j] >= 0 ? PT[(i + 3) * 6 + j] : 0;
     }
+  pm->nfree = 0;
+  for (int j = 0; j < 6; j++)
+    if (pm->dof[j] >= 0) pm->free[pm->nfree++] = j;
 }
 
 const char* mg_dof_name(int axis) {

@@ -20,14 +20,14 @@ static void connection_forces(const mgModel* m, mgData* d, const double* q, cons
     const double *k = &m->conn_k[3 * c], *cc = &m->conn_c[3 * c], *kr = &m->conn_kr[3 * c];
     const double *cr = &m->conn_cr[3 * c], *f0 = &m->conn_f0[3 * c];
     double u1[3], u2[3], v1[3], v2[3], r1[3], r2[3], w1[3], w2[3], f[3], mo[3];
-    mg_map_apply(m1->P, m1->dof, q, u1);
-    mg_map_apply(m2->P, m2->dof, q, u2);
-    mg_map_apply(m1->P, m1->dof, qd, v1);
-    mg_map_apply(m2->P, m2->dof, qd, v2);
-    mg_map_apply(m1->R, m1->dof, q, r1);
-    mg_map_apply(m2->R, m2->dof, q, r2);
-    mg_map_apply(m1->R, m1->dof, qd, w1);
-    mg_map_apply(m2->R, m2->dof, qd, w2);
+    mg_pmap_apply(m1, m1->P, q, u1);
+    mg_pmap_apply(m2, m2->P, q, u2);
+    mg_pmap_apply(m1, m1->P, qd, v1);
+    mg_pmap_apply(m2, m2->P, qd, v2);
+    mg_pmap_apply(m1, m1->R, q, r1);
+    mg_pmap_apply(m2, m2->R, q, r2);
+    mg_pmap_apply(m1, m1->R, qd, w1);
+    mg_pmap_apply(m2, m2->R, qd, w2);
     int b1 = m->conn_body[2 * c], b2 = m->conn_body[2 * c + 1];
     if (m->z.nlon && b1 >= 0) {
       /* bodies of two vehicles, one of them free: the change of their
@@ -47,13 +47,13 @@ static void connection_forces(const mgModel* m, mgData* d, const double* q, cons
       d->conn_d[3 * c + a] = del;
     }
     mg_apply_force(m, d, m2, b2, f, d->Q);
-    mg_map_addT(m2->R, m2->dof, mo, d->Q);
+    mg_pmap_addT(m2, m2->R, mo, d->Q);
     for (int a = 0; a < 3; a++) {
       f[a] = -f[a];
       mo[a] = -mo[a];
     }
     mg_apply_force(m, d, m1, b1, f, d->Q);
-    mg_map_addT(m1->R, m1->dof, mo, d->Q);
+    mg_pmap_addT(m1, m1->R, mo, d->Q);
   }
 }
 
@@ -64,8 +64,8 @@ static void contact_forces(const mgModel* m, mgData* d, const double* q, const d
     int c = m->cpt_contact[k];
     const mgPointMap* pm = &m->cpt_map[k];
     double u[3], v[3];
-    mg_map_apply(pm->P, pm->dof, q, u);
-    mg_map_apply(pm->P, pm->dof, qd, v);
+    mg_pmap_apply(pm, pm->P, q, u);
+    mg_pmap_apply(pm, pm->P, qd, v);
     const double* n = &m->contact_normal[3 * c];
     double pen = -m->contact_gap[c] - mg_dot3(n, u), penr = -mg_dot3(n, v), N = 0;
     if (m->contact_enabled[c] && pen > 0) {
@@ -98,8 +98,8 @@ static int magnet_forces(const mgModel* m, mgData* d, double t, const double* x)
       int p = p0 + i;
       const mgPointMap* pm = &m->pt_map[p];
       double uu[3], vv[3];
-      mg_map_apply(pm->P, pm->dof, q, uu);
-      mg_map_apply(pm->P, pm->dof, qd, vv);
+      mg_pmap_apply(pm, pm->P, q, uu);
+      mg_pmap_apply(pm, pm->P, qd, vv);
       mgMagnetKin* k = &d->kin[p];
       /* guideway displacement w (vehicle axes) and its rate at the point */
       const double* w = &d->pt_w[6 * p];
@@ -161,7 +161,7 @@ static int magnet_derivs(const mgModel* m, mgData* d, double t, const double* x,
       int p = p0 + i;
       const mgPointMap* pm = &m->pt_map[p];
       double aa[3];
-      mg_map_apply(pm->P, pm->dof, d->qacc, aa);
+      mg_pmap_apply(pm, pm->P, d->qacc, aa);
       double acc = mg_track_frame_accel(m, d, p, x, mg_dot3(axis, aa));
       const double* w = &d->pt_w[6 * p];
       double wa[3] = {0, w[4], w[5]};
@@ -250,8 +250,8 @@ int mg_forward(const mgModel* m, mgData* d, const mgGuideway* gw, double t, cons
   if (d->inputs_on) /* external forces and moments at the CGs (linear-analysis inputs) */
     for (int b = 0; b < m->z.nbody; b++) {
       const mgPointMap* cg = &m->body_cg[b];
-      mg_map_addT(cg->P, cg->dof, &d->ext_f[6 * b], d->Q);
-      mg_map_addT(cg->R, cg->dof, &d->ext_f[6 * b + 3], d->Q);
+      mg_pmap_addT(cg, cg->P, &d->ext_f[6 * b], d->Q);
+      mg_pmap_addT(cg, cg->R, &d->ext_f[6 * b + 3], d->Q);
     }
   int r = magnet_forces(m, d, t, x);
   if (r) return r;
@@ -265,7 +265,7 @@ int mg_forward(const mgModel* m, mgData* d, const mgGuideway* gw, double t, cons
       mg_guideway_accel(m, d, g.Y, g.V);
       memcpy(xdot + m->st_x, g.V, (size_t)m->z.nsd * sizeof(double));
       memcpy(xdot + m->st_x + m->z.nsd, d->st_acc, (size_t)m->z.nsd * sizeof(double));
-      mg_guideway_inputs(m, d, NULL, g.Y, g.V, d->st_acc, 1);
+      mg_guideway_inputs_acc(m, d, g.Y, g.V, d->st_acc);
     }
   }
   if (nd) accelerations(m, d);

@@ -28,6 +28,30 @@ static inline void mg_map_addT(const double* P, const int* dof, const double f[3
   }
 }
 
+/* mg_map_apply over the free columns only (pm->free; the same operations in
+ * the same order, so the same values): P is pm->P or pm->R */
+static inline void mg_pmap_apply(const mgPointMap* pm, const double* P, const double* q,
+                                 double out[3]) {
+  double o0 = 0, o1 = 0, o2 = 0;
+  for (int k = 0; k < pm->nfree; k++) {
+    int j = pm->free[k];
+    double v = q[pm->dof[j]];
+    o0 += P[j] * v;
+    o1 += P[6 + j] * v;
+    o2 += P[12 + j] * v;
+  }
+  out[0] = o0, out[1] = o1, out[2] = o2;
+}
+
+/* mg_map_addT over the free columns only */
+static inline void mg_pmap_addT(const mgPointMap* pm, const double* P, const double f[3],
+                                double* Q) {
+  for (int k = 0; k < pm->nfree; k++) {
+    int j = pm->free[k];
+    Q[pm->dof[j]] += P[j] * f[0] + P[6 + j] * f[1] + P[12 + j] * f[2];
+  }
+}
+
 static inline double mg_dot3(const double* a, const double* b) {
   return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
 }
@@ -48,6 +72,13 @@ void mg_guideway_vehicles(const mgModel* m, mgData* d, double t, const double* x
  * with_acc. */
 void mg_guideway_inputs(const mgModel* m, mgData* d, const double* u, const double* Y,
                         const double* V, const double* A, int with_acc);
+
+/* After mg_guideway_inputs(m, d, NULL, Y, V, A0, 0) at the same state: the
+ * acceleration part of d->pt_w with the structure acceleration A (nsd),
+ * what mg_guideway_inputs(m, d, NULL, Y, V, A, 1) would give, bit for bit,
+ * without sampling Y and V again. */
+void mg_guideway_inputs_acc(const mgModel* m, mgData* d, const double* Y, const double* V,
+                            const double* A);
 
 /* Structure load vector f (nsd) from the magnet forces d->fa, d->fl. */
 int mg_guideway_loads(const mgModel* m, mgData* d, double* f);
@@ -73,7 +104,7 @@ void mg_point_geometry(const mgModel* m, const mgData* d, int p, double wy[3], d
  * component into d->body_fx[b] when the model has free vehicles. */
 static inline void mg_apply_force(const mgModel* m, mgData* d, const mgPointMap* pm, int b,
                                   const double f[3], double* Q) {
-  mg_map_addT(pm->P, pm->dof, f, Q);
+  mg_pmap_addT(pm, pm->P, f, Q);
   if (m->z.nlon && b >= 0) d->body_fx[b] += f[0];
 }
 

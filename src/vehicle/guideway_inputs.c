@@ -132,6 +132,8 @@ void mg_guideway_inputs(const mgModel* m, mgData* d, const double* u, const doub
     }
     /* track axes (y left, z up): value, rate, acceleration */
     double wy[3] = {0, 0, 0}, wz[3] = {0, 0, 0}, by = 0, bz = 0, wy_slope = 0, wz_slope = 0;
+    double* wacc = &d->pt_wacc[4 * p];
+    wacc[0] = wacc[1] = 0; /* the structure's terms without A (mg_guideway_inputs_acc) */
     int l = m->mag_line[mu];
     if (m->st && m->line_st[l] >= 0 && Y) {
       int ls = m->line_st[l];
@@ -160,6 +162,9 @@ void mg_guideway_inputs(const mgModel* m, mgData* d, const double* u, const doub
       if (with_acc && A) {
         wz[2] = -(zY[2] * sd * sd + zY[1] * sdd + 2 * sd * zV[1] + zA[0]);
         wy[2] = -(yY[2] * sd * sd + yY[1] * sdd + 2 * sd * yV[1] + yA[0]);
+      } else {
+        wacc[0] = zY[2] * sd * sd + zY[1] * sdd + 2 * sd * zV[1];
+        wacc[1] = yY[2] * sd * sd + yY[1] * sdd + 2 * sd * yV[1];
       }
       by = wy[0];
       bz = wz[0];
@@ -180,9 +185,11 @@ void mg_guideway_inputs(const mgModel* m, mgData* d, const double* u, const doub
     wz[1] += rl[1] * sd;
     wy[0] += rg[0];
     wy[1] += rg[1] * sd;
+    wacc[2] = rl[2] * sd * sd + rl[1] * sdd;
+    wacc[3] = rg[2] * sd * sd + rg[1] * sdd;
     if (with_acc) {
-      wz[2] += rl[2] * sd * sd + rl[1] * sdd;
-      wy[2] += rg[2] * sd * sd + rg[1] * sdd;
+      wz[2] += wacc[2];
+      wy[2] += wacc[3];
     }
     /* slopes along the chainage: the s'' terms of a free vehicle (its
      * acceleration is known only after the forces, longitudinal.c) */
@@ -210,6 +217,41 @@ void mg_guideway_inputs(const mgModel* m, mgData* d, const double* u, const doub
     d->pt_irr[p] = axis[1] * dir * rg[0] + axis[2] * rl[0];
     d->pt_dirr[p] = axis[1] * dir * rg[1] + axis[2] * rl[1];
     d->pt_beam[p] = axis[1] * dir * by + axis[2] * bz;
+  }
+}
+
+void mg_guideway_inputs_acc(const mgModel* m, mgData* d, const double* Y, const double* V,
+                            const double* A) {
+  if (m->opt.geometry_at_magnets && m->geom) { /* its terms are not kept apart */
+    mg_guideway_inputs(m, d, NULL, Y, V, A, 1);
+    return;
+  }
+  for (int p = 0; p < m->z.nmagpt; p++) {
+    int mu = m->pt_mag[p], l = m->mag_line[mu];
+    double dir = m->veh_dir[m->pt_vehicle[p]];
+    const double* wacc = &d->pt_wacc[4 * p];
+    double wz2 = 0, wy2 = 0;
+    if (m->st && m->line_st[l] >= 0 && Y) {
+      /* the same operations as mg_guideway_inputs with A */
+      double zA[3], yA[3], so = d->pt_s[p] - m->opt.structure_origin, len = m->mag_length[mu];
+      if (len == 0) {
+        double z3[3][3], y3[3][3];
+        mg_struct_sample3_loc(m->st, point_loc(m, d, p, m->line_st[l], so), NULL, NULL, A, z3,
+                              y3);
+        memcpy(zA, z3[2], sizeof(zA));
+        memcpy(yA, y3[2], sizeof(yA));
+      } else {
+        gw_sample(m, m->line_st[l], so, len, A, zA, yA);
+      }
+      wz2 = -(wacc[0] + zA[0]);
+      wy2 = -(wacc[1] + yA[0]);
+    }
+    wz2 += wacc[2];
+    wy2 += wacc[3];
+    double* w = &d->pt_w[6 * p];
+    w[4] = dir * wy2;
+    w[5] = wz2;
+    if (d->static_guideway) w[4] = w[5] = 0;
   }
 }
 
