@@ -13,7 +13,7 @@
 #include "maglev/status.h"
 #include "tr08_internal.h"
 
-size_t mg_bh_size(int n) { return 4 * (size_t)(n > 0 ? n : 0); }
+size_t mg_bh_size(int n) { return 12 * (size_t)(n > 0 ? n : 0); }
 
 /* one-sided three-point end slope, kept shape-preserving (Fritsch-Butland) */
 static double end_slope(double h0, double h1, double del0, double del1) {
@@ -64,6 +64,14 @@ int mg_bh_init(mgBHCurve* c, const mgTr08BH* t, double mu0, double* mem, char* e
   c->B = mem + n;
   c->d = mem + 2 * n;
   c->W = mem + 3 * n;
+  c->ih = mem + 4 * n;
+  c->c1 = mem + 5 * n;
+  c->c2 = mem + 6 * n;
+  c->c3 = mem + 7 * n;
+  c->q0 = mem + 8 * n;
+  c->q1 = mem + 9 * n;
+  c->q2 = mem + 10 * n;
+  c->q3 = mem + 11 * n;
   memcpy(c->H, t->H, (size_t)n * sizeof(double));
   memcpy(c->B, t->B, (size_t)n * sizeof(double));
   /* slopes */
@@ -86,6 +94,20 @@ int mg_bh_init(mgBHCurve* c, const mgTr08BH* t, double mu0, double* mem, char* e
     double h = c->H[k + 1] - c->H[k];
     double bm = 0.5 * (c->B[k] + c->B[k + 1]) + 0.125 * h * (c->d[k] - c->d[k + 1]);
     c->W[k + 1] = c->W[k] + h / 6 * (c->B[k] + 4 * bm + c->B[k + 1]);
+  }
+  /* the segments' cubic Hermite interpolant in monomial form (in t) and its
+   * integral h int_0^t B dt' */
+  for (int k = 0; k < n - 1; k++) {
+    double h = c->H[k + 1] - c->H[k], y0 = c->B[k], y1 = c->B[k + 1];
+    double m0 = h * c->d[k], m1 = h * c->d[k + 1];
+    c->ih[k] = 1 / h;
+    c->c1[k] = m0;
+    c->c2[k] = 3 * (y1 - y0) - 2 * m0 - m1;
+    c->c3[k] = 2 * (y0 - y1) + m0 + m1;
+    c->q0[k] = h * y0;
+    c->q1[k] = h * 0.5 * c->c1[k];
+    c->q2[k] = h * c->c2[k] / 3;
+    c->q3[k] = h * 0.25 * c->c3[k];
   }
   return MG_OK;
 }
@@ -125,18 +147,12 @@ double mg_bh_eval_seg(const mgBHCurve* c, double H, double* dBdH, double* W, int
       }
       *seg = lo;
     }
-    int hi = lo + 1;
-    double h = c->H[hi] - c->H[lo], t = (x - c->H[lo]) / h, t2 = t * t, t3 = t2 * t;
-    double y0 = c->B[lo], y1 = c->B[hi], m0 = h * c->d[lo], m1 = h * c->d[hi];
-    /* cubic Hermite basis, its derivative and integral */
-    b = (2 * t3 - 3 * t2 + 1) * y0 + (t3 - 2 * t2 + t) * m0 + (-2 * t3 + 3 * t2) * y1 +
-        (t3 - t2) * m1;
-    db = ((6 * t2 - 6 * t) * y0 + (3 * t2 - 4 * t + 1) * m0 + (-6 * t2 + 6 * t) * y1 +
-          (3 * t2 - 2 * t) * m1) /
-         h;
-    double t4 = t2 * t2;
-    w = c->W[lo] + h * ((0.5 * t4 - t3 + t) * y0 + (0.25 * t4 - 2.0 / 3.0 * t3 + 0.5 * t2) * m0 +
-                        (-0.5 * t4 + t3) * y1 + (0.25 * t4 - t3 / 3.0) * m1);
+    /* the segment's cubic, its derivative and integral (Horner) */
+    double ih = c->ih[lo], t = (x - c->H[lo]) * ih;
+    double c1 = c->c1[lo], c2 = c->c2[lo], c3 = c->c3[lo];
+    b = c->B[lo] + t * (c1 + t * (c2 + t * c3));
+    db = (c1 + t * (2 * c2 + t * 3 * c3)) * ih;
+    w = c->W[lo] + t * (c->q0[lo] + t * (c->q1[lo] + t * (c->q2[lo] + t * c->q3[lo])));
   }
   if (dBdH) *dBdH = db;
   if (W) *W = w;
@@ -162,7 +178,7 @@ int mg_tr08_bh_pair(const mgTr08MagnetParams* p, mgBHCurve bh[2], double* mem, c
 }
 
 double mgu_tr08_bh(const mgTr08BH* t, double mu0, double H, double* dBdH, double* W) {
-  double mem[4 * 64];
+  double mem[12 * 64];
   mgBHCurve c;
   char err[8];
   if (!t || t->n > 64 || mg_bh_init(&c, t, mu0, mem, err, sizeof err) != MG_OK) return NAN;

@@ -100,7 +100,7 @@ static int factor(mgTr08Cell* c) {
   if (!(d1 > 0)) return MG_ERR_LAPACK;
   double l1 = -Gc / d1, d2 = Gc + c->G[BR_YOKE] + l1 * Gc;
   if (!(d2 > 0)) return MG_ERR_LAPACK;
-  c->d[0] = d0, c->d[1] = d1, c->d[2] = d2, c->l[0] = l0, c->l[1] = l1;
+  c->d[0] = 1 / d0, c->d[1] = 1 / d1, c->d[2] = 1 / d2, c->l[0] = l0, c->l[1] = l1;
   return MG_OK;
 }
 
@@ -108,9 +108,9 @@ static int factor(mgTr08Cell* c) {
 static void solve(const mgTr08Cell* c, double* x) {
   x[1] -= c->l[0] * x[0];
   x[2] -= c->l[1] * x[1];
-  x[2] /= c->d[2];
-  x[1] = x[1] / c->d[1] - c->l[1] * x[2];
-  x[0] = x[0] / c->d[0] - c->l[0] * x[1];
+  x[2] *= c->d[2];
+  x[1] = x[1] * c->d[1] - c->l[1] * x[2];
+  x[0] = x[0] * c->d[0] - c->l[0] * x[1];
 }
 
 static double maxabs3(const double* v) {

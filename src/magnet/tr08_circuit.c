@@ -47,6 +47,17 @@ int mg_tr08_electrical(int ng, int ns, const double* R, const double* Ge, const 
     for (int m = 0; m < ns; m++) rhs -= dpsi_ds[g + (size_t)m * ng] * sdot[m];
     dIm[g] = rhs;
   }
+  int diag = 1; /* the coarse model: no mutual inductance */
+  for (int j = 0; j < ng && diag; j++)
+    for (int i = 0; i < ng; i++)
+      if (i != j && L[i + j * ng] != 0) diag = 0;
+  if (diag) {
+    for (int g = 0; g < ng; g++) {
+      if (!(L[g + g * ng] > 0)) return MG_ERR_LAPACK;
+      dIm[g] /= L[g + g * ng];
+    }
+    return MG_OK;
+  }
   if (ng > 4) { /* beyond the TR08 magnets: LAPACK */
     memcpy(work, L, (size_t)ng * ng * sizeof(double));
     lapack_int info = LAPACKE_dposv_work(LAPACK_COL_MAJOR, 'U', ng, 1, work, ng, dIm, ng);

@@ -9,7 +9,9 @@
 #include "maglev/tr08_magnet.h"
 
 /* compiled B-H curve: knots, monotone cubic Hermite slopes, cumulative
- * integral of B over H at the knots */
+ * integral of B over H at the knots; per segment k (H_k..H_k+1, width h_k,
+ * t = (H - H_k)/h_k) the cubic B = B_k + t (c1 + t (c2 + t c3)) and its
+ * integral W = W_k + t (q0 + t (q1 + t (q2 + t q3))) */
 typedef struct mgBHCurve {
   int n;      /* knots; 0: linear */
   double mu;  /* H/m, linear iron permeability (n == 0) */
@@ -18,9 +20,12 @@ typedef struct mgBHCurve {
   double* B;  /* (n) T */
   double* d;  /* (n) H/m, dB/dH at the knots */
   double* W;  /* (n) J/m^3, int_0^H_k B dh */
+  double* ih; /* (n - 1) m/A, 1 / h_k */
+  double *c1, *c2, *c3; /* (n - 1) T, the segments' cubic in t */
+  double *q0, *q1, *q2, *q3; /* (n - 1) J/m^3, its integral over H in t */
 } mgBHCurve;
 
-/* Number of doubles a curve of table size n needs (4 n). */
+/* Number of doubles a curve of table size n needs (12 n). */
 size_t mg_bh_size(int n);
 
 /* Compile t into c using mem (mg_bh_size doubles). MG_OK or MG_ERR_INPUT
@@ -118,7 +123,7 @@ typedef struct mgTr08Cell {
   double F[5], phi[5], G[5], w[5]; /* A, Wb, Wb/A, J: per branch at u */
   double Pg, dPg;                /* Wb/A, Wb/(A m): gap permeance and d/ds at the gap */
   double E;                      /* J, co-energy at u */
-  double d[3], l[2];             /* L D L^T factor of the Jacobian */
+  double d[3], l[2];             /* L D L^T factor of the Jacobian: 1 / D, L */
   double Ix, sx;                 /* A, m: current and gap of the last solution */
   int seg[3];                    /* last B-H segment of core, stator, yoke */
   int fvalid;                    /* d, l factor a Jacobian near the last solution */
