@@ -218,6 +218,12 @@ double mg_gap_rigid(const mgModel* m, int p, const double* x);
  * Returns 0 or the first controller's non-zero status (d->bad_point). */
 int mg_forward_sample(const mgModel* m, mgData* d, double t, const double* x);
 
+/* After mg_forward at (t, x) and mg_forward_sample there: the magnet,
+ * sensor and controller parts of xdot again with the new held drive (the
+ * mechanical and structure parts do not depend on it), so that xdot is what
+ * mg_forward at (t, x) would now give, bit for bit. Returns as mg_forward. */
+int mg_forward_rederive(const mgModel* m, mgData* d, double t, const double* x, double* xdot);
+
 /* Value of output channel k after mg_forward_outputs. */
 double mg_channel_value(const mgModel* m, const mgData* d, int k);
 

@@ -84,7 +84,9 @@ typedef struct mgTr08MagnetParams {
 } mgTr08MagnetParams;
 
 /* Linear solver of the network Newton steps: LAPACK dpbtrf/dpbtrs, or the
- * same banded Cholesky written out (no per-call BLAS overhead; docs/tr08-parameters.md §9). */
+ * same banded Cholesky written out (no per-call BLAS overhead; docs/tr08-parameters.md §9);
+ * the coarse model's built-in path solves its independent group cells one
+ * by one (3 x 3 tridiagonal, docs/tr08-parameters.md §6). */
 enum { MG_TR08_LAPACK = 0, MG_TR08_BUILTIN = 1 };
 
 /* Outputs of a static evaluation. Arrays are the caller's; the optional

@@ -34,7 +34,7 @@ const mgMagnetParam mg_tr08_type_param[TR_NP] = {
     {"h_fringe", "m", 0.010, MG_PARAM_NONNEG, "pole side height open to fringing flux"},
     {"h_leak", "m", 0.060, MG_PARAM_NONNEG, "height of the core-to-core leakage path"},
     {"mu_r", "", 0, MG_PARAM_NONNEG, "0: the B-H table of tr08_params.c; > 0: linear iron"},
-    {"builtin", "", 1, MG_PARAM_NONNEG, "1: built-in banded Cholesky, 0: LAPACK dpbtrf"},
+    {"builtin", "", 1, MG_PARAM_NONNEG, "1: built-in solver (fine: banded Cholesky; coarse: cell by cell), 0: LAPACK dpbtrf"},
     {"newton_tol", "", 1e-10, MG_PARAM_POSITIVE, "network flux-balance tolerance (relative)"},
 };
 

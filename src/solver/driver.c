@@ -138,6 +138,11 @@ static int controller_sample(mgSim* s, char* msg, size_t msgsz) {
   const mgGuideway* g = gw.Y || gw.u ? &gw : NULL;
   int r = mg_forward(s->m, s->d, g, tu, s->d->x, s->d->xdot);
   if (r == 0) r = mg_forward_sample(s->m, s->d, tu, s->d->x);
+  /* the evaluation with the new drive: the next step's first stage */
+  if (r == 0 && s->type->first_stage && tu == s->t) {
+    r = mg_forward_rederive(s->m, s->d, tu, s->d->x, s->d->xdot);
+    if (r == 0) s->type->first_stage(s, s->d->xdot);
+  }
   if (r) {
     snprintf(msg, msgsz, "t = %.6g s: %s: sampled controller failed (%d)", tu,
              mg_sim_point_name(s->m, s->d->bad_point), r);

@@ -36,6 +36,10 @@ typedef struct mgStepperType {
   /* the right-hand side changed discontinuously at sim->t (a sampled
    * controller's new drive): restart the integrator there (NULL: nothing to do) */
   int (*restart)(struct mgSim* s, char* msg, size_t msgsz);
+  /* d->xdot is f(sim->t, state) with the current drive (the driver evaluated
+   * it at a controller sample): the next step may take it as its first stage
+   * (NULL: not used) */
+  void (*first_stage)(struct mgSim* s, const double* xdot);
   /* add the integrator's statistics to st */
   void (*stats)(const struct mgSim* s, mgSimStats* st);
   /* checkpoints: the stepper's own state beyond d->x (NULL: none), as

@@ -46,6 +46,8 @@ typedef struct {
   double h;             /* s, fixed step */
   double t0;            /* s, start of the step grid t0 + k h */
   long kstep;           /* steps on the grid so far */
+  int k0_valid;         /* k[0] = f(k0_t, y) given by the driver (first_stage) */
+  double k0_t;
   long nsteps, nrhs;    /* statistics */
 } ErkStep;
 
@@ -150,9 +152,11 @@ static int step(mgSim* s, double tout, double* tnew, mgStepEvent* ev, char* msg,
       yi = ys;
     }
     double ti = t + e->c[i] * h;
+    if (i == 0 && e->k0_valid && e->k0_t == t) continue; /* the driver's evaluation */
     e->nrhs++;
     if (mg_forward(s->m, s->d, NULL, ti, yi, e->k[i])) return failure(s, ti, yi, msg, msgsz);
   }
+  e->k0_valid = 0;
   memcpy(e->yprev, e->y, (size_t)n * sizeof(double));
   e->tprev = t;
   for (int i = 0; i < ns; i++) {
@@ -190,10 +194,19 @@ static void guideway(mgSim* s, mgGuideway* gw) {
   memset(gw, 0, sizeof(*gw));
 }
 
+/* the driver's f(t, y) at a sample (the same as stage 0 would compute) */
+static void first_stage(mgSim* s, const double* xdot) {
+  ErkStep* e = s->impl;
+  memcpy(e->k[0], xdot, (size_t)e->nx * sizeof(double));
+  e->k0_valid = 1;
+  e->k0_t = s->t;
+}
+
 static int zero_spans(mgSim* s, const int* list, int n, char* msg, size_t msgsz) {
   (void)msg, (void)msgsz;
   ErkStep* e = s->impl;
   const mgModel* m = s->m;
+  e->k0_valid = 0; /* the state changes */
   if (m->st_x < 0) return MG_OK;
   for (int i = 0; i < n; i++) {
     int d0, nd;
@@ -219,6 +232,7 @@ const mgStepperType mg_stepper_erk = {
     .guideway = guideway,
     .zero_spans = zero_spans,
     .restart = NULL,
+    .first_stage = first_stage,
     .stats = stats,
     .free = release,
     .has_roots = 0,

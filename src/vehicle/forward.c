@@ -362,6 +362,17 @@ void mg_forward_guideway(const mgModel* m, mgData* d, const mgGuideway* gw, doub
     mg_guideway_inputs(m, d, NULL, NULL, NULL, NULL, 1);
 }
 
+int mg_forward_rederive(const mgModel* m, mgData* d, double t, const double* x, double* xdot) {
+  int r = magnet_derivs(m, d, t, x, xdot);
+  if (r) return r;
+  for (int i = 0; i < m->z.nx; i++)
+    if (!isfinite(xdot[i])) {
+      d->bad_state = i;
+      return 1;
+    }
+  return 0;
+}
+
 int mg_forward_sample(const mgModel* m, mgData* d, double t, const double* x) {
   for (int u = 0; u < m->z.nmag; u++) {
     if (!m->mag_ndisc[u] || !m->mag_enabled[u]) continue;
