@@ -3,20 +3,30 @@
 # 1-rank sweep byte for byte (sweep.csv, the statistics, every run's
 # timeseries.csv), both ranks ran runs, and a sweep killed on one process
 # resumes on 2 ranks to the same bytes. mpirun runs with --oversubscribe
-# (and --allow-run-as-root: CI runs as root). Skipped (exit 77) when maglev
-# was built without MPI or mpirun is missing.
+# (and --allow-run-as-root: CI runs as root). A maglev built without MPI
+# (-DMAGLEV_WITH_MPI=OFF) started by mpirun -n 2 refuses with exit 2 and
+# says why (every process would run the whole sweep); skipped (exit 77)
+# when mpirun is missing.
 set -u
 bin="$1"; src="$2"; work="$3"
 rm -rf "$work"; mkdir -p "$work"
 mpiexec="${MAGLEV_MPIEXEC:-}"
-if ! "$bin" sweep --help | grep -q "built with MPI"; then
-  echo "SKIP: this maglev was built without MPI (install libopenmpi-dev openmpi-bin and configure again)"
-  exit 77
-fi
 [ -n "$mpiexec" ] || mpiexec=$(command -v mpirun || true)
 if [ -z "$mpiexec" ]; then
   echo "SKIP: no mpirun (openmpi-bin)"
   exit 77
+fi
+if ! "$bin" sweep --help | grep -q "built with MPI"; then
+  timeout 120 "$mpiexec" --oversubscribe --allow-run-as-root --bind-to none -n 2 "$bin" sweep \
+    "$src/tests/data/sweep/heave_pitch.yaml" --seeds 2 --duration 0.1 --out "$work/nompi" > "$work/nompi.log" 2>&1
+  rc=$?
+  n=$(grep -c "built without MPI (install libopenmpi-dev and build again): every process would run the whole sweep" "$work/nompi.log")
+  if [ "$n" -eq 2 ] && [ $rc -eq 2 ] && [ ! -e "$work/nompi/sweep.csv" ]; then
+    echo "PASS built without MPI: mpirun -n 2 maglev sweep refused on both processes (exit 2), no sweep.csv"
+    exit 0
+  fi
+  echo "FAIL built without MPI: mpirun -n 2 maglev sweep: exit $rc: $(cat "$work/nompi.log")"
+  exit 1
 fi
 # a sanitizer build: Open MPI's own allocations are not ours to report
 export ASAN_OPTIONS="${ASAN_OPTIONS:+$ASAN_OPTIONS:}detect_leaks=0"
