@@ -7,7 +7,10 @@
 # uninterrupted sweep. --merge writes the tables of a killed sweep without
 # running anything (the missing runs not_run). A resume with nothing left runs nothing; a resume with
 # another definition is refused (exit 2); without --resume the directory
-# starts over.
+# starts over. A worker process killed on its own (SIGKILL, as the OOM killer
+# does) leaves a `crashed` row and the sweep goes on (exit 4); --merge keeps
+# that row, --resume computes that run again (and only it) to the bytes of
+# the uninterrupted sweep.
 set -u
 bin="$1"; src="$2"; work="$3"
 rm -rf "$work"; mkdir -p "$work"
@@ -72,6 +75,40 @@ grep -q "24 runs (24 done, 0 to run)" "$work/again.log" && cmp -s "$work/ref/swe
 rc=$?
 [ $rc -eq 2 ] && grep -q "different sweep" "$work/other.log" && pass "resume with --duration 0.5: exit 2: $(head -1 "$work/other.log")" ||
   failm "resume with another definition: exit $rc: $(cat "$work/other.log")"
+
+# a worker killed on its own: a crashed row, the sweep goes on; --resume runs it again
+"$bin" "${args[@]}" --jobs 1 --out "$work/crash" > "$work/crash.log" 2>&1 &
+pid=$!
+rows="$work/crash/rows/rank0.csv"
+for _ in $(seq 1 2000); do
+  if [ -f "$rows" ] && [ "$(wc -l < "$rows")" -ge 3 ]; then
+    grep -q ",crashed," "$rows" && break
+    for c in $(pgrep -P "$pid"); do kill -KILL "$c" 2> /dev/null; done
+  fi
+  sleep 0.01
+done
+wait "$pid"
+rc=$?
+kr=$(grep ",crashed," "$work/crash/sweep.csv" | cut -d, -f1)
+[ $rc -eq 4 ] && [ "$(echo "$kr" | wc -w)" -eq 1 ] && [ "$(wc -l < "$work/crash/sweep.csv")" -eq 25 ] &&
+  pass "a worker killed by SIGKILL: run $kr crashed, the sweep went on (exit 4, 24 rows)" ||
+  failm "crash: exit $rc, crashed runs '$kr': $(tail -3 "$work/crash.log")"
+grep -q "^$kr,.*,crashed,.*\"worker killed by signal 9 (Killed)\"$" "$work/crash/sweep.csv" &&
+  pass "run $kr: status crashed, message 'worker killed by signal 9 (Killed)'" || failm "crashed row: $(grep ",crashed," "$work/crash/sweep.csv")"
+"$bin" "${args[@]}" --out "$work/crash" --merge > /dev/null 2>&1
+grep -q "^$kr,.*,crashed," "$work/crash/sweep.csv" && pass "--merge keeps the crashed row" || failm "--merge lost the crashed row"
+"$bin" "${args[@]}" --jobs 2 --out "$work/crash" --resume > "$work/crash_resume.log" 2>&1
+grep -q "1 crashed run to run again" "$work/crash_resume.log" && grep -q "24 runs (23 done, 1 to run)" "$work/crash_resume.log" &&
+  [ "$(grep -c "^maglev sweep: run .*/24: " "$work/crash_resume.log")" -eq 1 ] && grep -q "^maglev sweep: run $kr/24: ok" "$work/crash_resume.log" &&
+  pass "--resume after a crash: run $kr computed again, only it" || failm "resume after a crash: $(head -3 "$work/crash_resume.log")"
+total=$(cat "$work"/crash/rows/timing*.csv | wc -l)
+uniq=$(cat "$work"/crash/rows/timing*.csv | cut -d, -f1 | sort -u | wc -l)
+[ "$total" -eq 24 ] && [ "$uniq" -eq 24 ] && [ "$(cat "$work"/crash/rows/rank*.csv | wc -l)" -eq 24 ] &&
+  pass "after the resume: 24 rows, 24 timing lines, every run once" || failm "after the resume: $total timing lines, $uniq runs"
+for f in sweep.csv sweep_stats.csv sweep_exceed.csv; do
+  cmp -s "$work/ref/$f" "$work/crash/$f" && pass "crashed + resumed $f = uninterrupted, byte for byte" ||
+    failm "$f differs after the crash and the resume"
+done
 
 # without --resume: a new sweep
 "$bin" sweep "$hp" --seeds 2 --duration 0.1 --out "$work/cut" > /dev/null 2>&1

@@ -49,7 +49,8 @@ static void help(void) {
       "  --percentiles P,...   percentiles of the statistics (default 5,50,95)\n"
       "  --confidence C        level of the confidence intervals (default 0.95)\n"
       "  --resume              continue the sweep in --out: compute only the runs\n"
-      "                        without a row (the same definition is required)\n"
+      "                        without a row, and the crashed ones again (the same\n"
+      "                        definition is required)\n"
       "  --merge               as --resume, but run nothing: write the tables of the\n"
       "                        rows there are (the others not_run), e.g. of a sweep\n"
       "                        still running or killed\n"
@@ -371,7 +372,7 @@ int cmd_sweep(int argc, char** argv) {
 
   /* rank 0 prepares DIR and finds the runs already done */
   long ndone = 0;
-  if (S.rank == 0) rc = sw_ledger_prepare(&S, resume, done, &ndone);
+  if (S.rank == 0) rc = sw_ledger_prepare(&S, merge_only ? 2 : resume, done, &ndone);
   rc = sw_exec_share(&S, rc);
   if (rc != MG_EXIT_OK) goto done;
   sw_exec_barrier(&S); /* every rank ready before the queue opens */

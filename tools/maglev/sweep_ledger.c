@@ -102,6 +102,79 @@ static int trim_file(const char* path, void* ctx) {
   return keep < n ? truncate(path, (off_t)keep) : 0;
 }
 
+/* keep the lines of a file for which keep(line, ctx) is nonzero (the file
+ * rewritten under a temporary name and renamed); 0 or -1 */
+static int filter_file(const char* path, int (*keep)(const char* line, void* ctx), void* ctx,
+                       long* dropped) {
+  size_t n;
+  char* s = slurp(path, &n);
+  if (!s) return -1;
+  char tmp[2500];
+  snprintf(tmp, sizeof(tmp), "%s.tmp", path);
+  FILE* f = NULL;
+  long drop = 0;
+  int bad = 0;
+  for (char* line = s; *line && !bad;) {
+    char* nl = strchr(line, '\n');
+    if (!nl) break;
+    *nl = 0;
+    if (keep(line, ctx)) {
+      if (!f && !(f = fopen(tmp, "w"))) bad = 1;
+      if (f && fprintf(f, "%s\n", line) < 0) bad = 1;
+    } else {
+      drop++;
+    }
+    line = nl + 1;
+  }
+  free(s);
+  if (drop == 0) { /* nothing to drop: leave the file alone */
+    if (f) fclose(f);
+    unlink(tmp);
+    return bad ? -1 : 0;
+  }
+  if (!f && !bad && !(f = fopen(tmp, "w"))) bad = 1;
+  if (f && fclose(f)) bad = 1;
+  if (bad || rename(tmp, path)) {
+    unlink(tmp);
+    return -1;
+  }
+  if (dropped) *dropped += drop;
+  return 0;
+}
+
+/* resume: a row whose worker crashed (status "crashed": killed by a
+ * signal, e.g. the OOM killer, or ended without a result) holds no result
+ * of its point, so it is dropped and the run computed again */
+typedef struct {
+  const Sweep* S;
+  const unsigned char* done;
+  long ncrashed;
+} Drop;
+
+static int not_crashed(const char* line, void* ctx) {
+  const Drop* c = ctx;
+  const char* f = line;
+  for (int i = 0; i < 1 + c->S->npar && f; i++) /* run, parameters: numbers, no commas */
+    if ((f = strchr(f, ','))) f++;
+  return !f || strncmp(f, "crashed,", 8);
+}
+
+static int drop_crashed(const char* path, void* ctx) {
+  Drop* c = ctx;
+  return filter_file(path, not_crashed, c, &c->ncrashed);
+}
+
+/* resume: timing lines of runs with a row (not of crashed runs, nor of a
+ * run killed between its timing and its row): every run once */
+static int timing_done(const char* line, void* ctx) {
+  const Drop* c = ctx;
+  char* e;
+  long k = strtol(line, &e, 10);
+  return e != line && *e == ',' && k >= 0 && k < c->S->nrun && c->done[k];
+}
+
+static int drop_timing(const char* path, void* ctx) { return filter_file(path, timing_done, ctx, NULL); }
+
 /* the run index of each complete line of a row file */
 typedef struct {
   const Sweep* S;
@@ -173,11 +246,18 @@ int sw_ledger_prepare(const Sweep* S, int resume, unsigned char* done, long* ndo
     }
     free(old);
     Scan c = {S, done, 0, NULL};
+    Drop dc = {S, done, 0};
     if (rc == MG_EXIT_OK &&
-        (each_file(S, "rank", trim_file, NULL) || each_file(S, "rank", scan_file, &c))) {
+        (each_file(S, "rank", trim_file, NULL) ||
+         (resume == 1 && each_file(S, "rank", drop_crashed, &dc)) ||
+         each_file(S, "rank", scan_file, &c) ||
+         (resume == 1 && each_file(S, "timing", drop_timing, &dc)))) {
       fprintf(stderr, "maglev sweep: --resume: cannot read the rows in %s\n", rows);
       rc = MG_EXIT_IO;
     }
+    if (rc == MG_EXIT_OK && dc.ncrashed > 0)
+      fprintf(stderr, "maglev sweep: --resume: %ld crashed run%s to run again\n", dc.ncrashed,
+              dc.ncrashed > 1 ? "s" : "");
     *ndone = c.ndone;
   } else {
     char tmp[2200];
