@@ -99,9 +99,10 @@ static int simulate(const Sweep* S, long k, const char* dir, SwResult* r) {
       snprintf(r->msg, sizeof(r->msg), "%s",
                bad == 2 ? err : "a --metric channel does not exist in this run's model");
     } else {
-      r->status = m->opt.start_equilibrium
-                      ? mg_start_equilibrium(m, d, opt.t0, r->msg, sizeof(r->msg))
-                      : MG_OK;
+      /* scenario start: equilibrium (its message as maglev run words it) */
+      r->status = m->opt.start_equilibrium ? mg_start_equilibrium(m, d, opt.t0, err, sizeof(err))
+                                           : MG_OK;
+      if (r->status != MG_OK) snprintf(r->msg, sizeof(r->msg), "start: equilibrium: %.900s", err);
       if (r->status == MG_OK)
         r->status = mg_simulate(m, d, &opt, on_sample, &ctx, &st, r->msg, sizeof(r->msg));
       sw_metric_acc_finish(acc, r->metric);
