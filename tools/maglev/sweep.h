@@ -129,8 +129,10 @@ int sw_point_result(const Sweep* S, long k, SwResult* r);
 /* ---- sweep_ledger.c */
 /* Prepare DIR (rank 0): create it, compare or write DIR/sweep_def.txt,
  * clear DIR/rows/ (resume 0: a new sweep), mark the runs already done
- * (resume 1: --resume, which first drops the rows of crashed runs and the
- * timing lines of runs without a row; 2: --merge, which drops nothing;
+ * (resume 1: --resume, which first cuts an incomplete last line, drops the
+ * rows of crashed runs and the timing lines of runs without a row; 2:
+ * --merge, which changes nothing in the ledger, so that it may read the
+ * ledger of a sweep still running: an incomplete last line is skipped);
  * done: nrun flags). Prints the error; returns an exit code. */
 int sw_ledger_prepare(const Sweep* S, int resume, unsigned char* done, long* ndone);
 /* Open this rank's row and timing files (append). */

@@ -248,8 +248,8 @@ int sw_ledger_prepare(const Sweep* S, int resume, unsigned char* done, long* ndo
     Scan c = {S, done, 0, NULL};
     Drop dc = {S, done, 0};
     if (rc == MG_EXIT_OK &&
-        (each_file(S, "rank", trim_file, NULL) ||
-         (resume == 1 && each_file(S, "rank", drop_crashed, &dc)) ||
+        ((resume == 1 && (each_file(S, "rank", trim_file, NULL) ||
+                          each_file(S, "rank", drop_crashed, &dc))) ||
          each_file(S, "rank", scan_file, &c) ||
          (resume == 1 && each_file(S, "timing", drop_timing, &dc)))) {
       fprintf(stderr, "maglev sweep: --resume: cannot read the rows in %s\n", rows);
