@@ -46,6 +46,24 @@ rc=$?
 nr=$(grep -c ",not_run," "$work/cut/sweep.csv")
 [ $rc -eq 4 ] && [ "$nr" -eq $((24 - ndone)) ] && [ "$(cat "$work"/cut/rows/timing*.csv | wc -l)" -eq "$ndone" ] &&
   pass "--merge: exit 4, $nr rows not_run, nothing run" || failm "--merge: exit $rc, $nr rows not_run"
+grep -q "24 runs, [0-9]* failed, $nr not run," "$work/merge.log" && pass "--merge: '$(tail -1 "$work/merge.log" | cut -d, -f1-3)'" ||
+  failm "--merge summary line: $(tail -1 "$work/merge.log")"
+python3 - "$work/cut" <<'PY' || fail=1
+import csv, os, sys
+d = sys.argv[1]
+rows = list(csv.DictReader(open(os.path.join(d, "sweep.csv"))))
+bad = 0
+for name in ("sweep_stats.csv", "sweep_exceed.csv"):
+    for s in csv.DictReader(open(os.path.join(d, name))):
+        p = int(s["point"]); mine = rows[p * 12:(p + 1) * 12]
+        want = (sum(r["status"] == "ok" for r in mine), sum(r["status"] not in ("ok", "not_run") for r in mine),
+                sum(r["status"] == "not_run" for r in mine))
+        got = (int(float(s["n"])), int(float(s["n_failed"])), int(float(s["n_not_run"])))
+        bad |= got != want
+        what = s.get("metric", s.get("limit"))
+        print(("PASS" if got == want else "FAIL") + f" --merge {name} point {p} {what}: n, n_failed, n_not_run = {got}, from sweep.csv {want}")
+sys.exit(bad)
+PY
 
 "$bin" "${args[@]}" --jobs 2 --out "$work/cut" --resume > "$work/resume.log" 2>&1
 rc=$?
@@ -80,10 +98,17 @@ rc=$?
 "$bin" "${args[@]}" --jobs 1 --out "$work/crash" > "$work/crash.log" 2>&1 &
 pid=$!
 rows="$work/crash/rows/rank0.csv"
+# one worker at a time (--jobs 1): stop the one running (SIGSTOP, so that it
+# cannot finish in between), and if it is stopped (not a zombie already:
+# then try the next one), kill it and wait for its crashed row
 for _ in $(seq 1 2000); do
   if [ -f "$rows" ] && [ "$(wc -l < "$rows")" -ge 3 ]; then
-    grep -q ",crashed," "$rows" && break
-    for c in $(pgrep -P "$pid"); do kill -KILL "$c" 2> /dev/null; done
+    c=$(pgrep -P "$pid" | head -1)
+    if [ -n "$c" ] && kill -STOP "$c" 2> /dev/null && [[ "$(ps -o stat= -p "$c")" == T* ]]; then
+      kill -KILL "$c"
+      for _ in $(seq 1 500); do grep -q ",crashed," "$rows" && break; sleep 0.01; done
+      break
+    fi
   fi
   sleep 0.01
 done
@@ -99,8 +124,8 @@ grep -q "^$kr,.*,crashed,.*\"worker killed by signal 9 (Killed)\"$" "$work/crash
 grep -q "^$kr,.*,crashed," "$work/crash/sweep.csv" && pass "--merge keeps the crashed row" || failm "--merge lost the crashed row"
 "$bin" "${args[@]}" --jobs 2 --out "$work/crash" --resume > "$work/crash_resume.log" 2>&1
 grep -q "1 crashed run to run again" "$work/crash_resume.log" && grep -q "24 runs (23 done, 1 to run)" "$work/crash_resume.log" &&
-  [ "$(grep -c "^maglev sweep: run .*/24: " "$work/crash_resume.log")" -eq 1 ] && grep -q "^maglev sweep: run $kr/24: ok" "$work/crash_resume.log" &&
-  pass "--resume after a crash: run $kr computed again, only it" || failm "resume after a crash: $(head -3 "$work/crash_resume.log")"
+  [ "$(grep -c "^maglev sweep: run .*/24: " "$work/crash_resume.log")" -eq 1 ] && grep -q "^maglev sweep: run $kr/24: $(awk -F, -v k="$kr" '$1 == k {print $4}' "$work/ref/sweep.csv") " "$work/crash_resume.log" &&
+  pass "--resume after a crash: run $kr computed again (its status of the uninterrupted sweep), only it" || failm "resume after a crash: $(head -3 "$work/crash_resume.log")"
 total=$(cat "$work"/crash/rows/timing*.csv | wc -l)
 uniq=$(cat "$work"/crash/rows/timing*.csv | cut -d, -f1 | sort -u | wc -l)
 [ "$total" -eq 24 ] && [ "$uniq" -eq 24 ] && [ "$(cat "$work"/crash/rows/rank*.csv | wc -l)" -eq 24 ] &&

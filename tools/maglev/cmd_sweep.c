@@ -61,8 +61,9 @@ static void help(void) {
       "  --rate HZ             output rate (default: the model's)\n"
       "  --format F[,F...]     run outputs csv, hdf5, mat (default: the model's);\n"
       "                        hdf5 also writes DIR/sweep.h5 (table and statistics)\n\n"
-      "With --seeds: DIR/sweep_stats.csv (per point and metric: n, n_failed, mean,\n"
-      "std, t interval of the mean, min, max, percentiles) and DIR/sweep_exceed.csv\n"
+      "With --seeds: DIR/sweep_stats.csv (per point and metric: n, n_failed,\n"
+      "n_not_run, mean, std, t interval of the mean, min, max, percentiles) and\n"
+      "DIR/sweep_exceed.csv\n"
       "(per point and limit: k of n, p, Wilson interval).\n\n"
       "exit codes: 0 all runs ok, 2 usage, 3 invalid model/parameter/channel,\n"
       "4 at least one run failed (its status and message are in sweep.csv), 5 output error.\n");
@@ -389,12 +390,13 @@ int cmd_sweep(int argc, char** argv) {
   }
   int xrc = merge_only ? 0 : sw_exec_run(&S, done, jobs);
   sw_exec_barrier(&S); /* every rank's rows are in its file */
-  long nfail = 0;
+  long nfail = 0, nnotrun = 0;
   if (S.rank == 0) {
-    rc = sw_ledger_merge(&S, &nfail);
+    rc = sw_ledger_merge(&S, &nfail, &nnotrun);
     if (xrc && rc == MG_EXIT_OK) rc = MG_EXIT_IO;
-    fprintf(stderr, "maglev sweep: %ld runs, %ld failed, %.3f s wall -> %s/sweep.csv\n", S.nrun,
-            nfail, mg_cli_now() - w0, S.outdir);
+    fprintf(stderr, "maglev sweep: %ld runs, %ld failed", S.nrun, nfail - nnotrun);
+    if (nnotrun > 0) fprintf(stderr, ", %ld not run", nnotrun);
+    fprintf(stderr, ", %.3f s wall -> %s/sweep.csv\n", mg_cli_now() - w0, S.outdir);
   }
   rc = sw_exec_share(&S, rc);
   if (S.rank > 0 && xrc && rc == MG_EXIT_OK) rc = MG_EXIT_IO;

@@ -145,8 +145,9 @@ int sw_ledger_close(SwLedger* L);
 /* Rank 0 after all ranks closed their files: merge every row file into
  * DIR/sweep.csv in run order (and DIR/sweep_timing.csv), the statistics
  * files, DIR/sweep.h5 with --format hdf5. Returns the exit code of the
- * sweep (worst status of all runs, output errors). */
-int sw_ledger_merge(const Sweep* S, long* nfail);
+ * sweep (worst status of all runs, output errors); nfail: the runs without
+ * a status >= 0, nnotrun: of them, those without a row. */
+int sw_ledger_merge(const Sweep* S, long* nfail, long* nnotrun);
 
 /* ---- sweep_stats.c */
 /* The merged table, as the statistics read it. */

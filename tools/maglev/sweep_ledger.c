@@ -456,7 +456,7 @@ static int write_lines(const char* path, const char* header, long n, char* const
   return 0;
 }
 
-int sw_ledger_merge(const Sweep* S, long* nfail) {
+int sw_ledger_merge(const Sweep* S, long* nfail, long* nnotrun) {
   long n = S->nrun;
   unsigned char* done = calloc((size_t)n, 1);
   char** row = calloc((size_t)n, sizeof(char*));
@@ -503,6 +503,7 @@ int sw_ledger_merge(const Sweep* S, long* nfail) {
   /* the statuses and the exit code: output error > invalid input > run failure */
   int worst = MG_EXIT_OK;
   *nfail = 0;
+  *nnotrun = 0;
   for (long k = 0; rc == MG_EXIT_OK && k < n; k++) {
     for (int j = 0; j < S->nm; j++) T.metric[k * S->nm + j] = NAN;
     if (row[k])
@@ -512,6 +513,7 @@ int sw_ledger_merge(const Sweep* S, long* nfail) {
     int st = T.status[k];
     if (st >= 0) continue;
     (*nfail)++;
+    *nnotrun += st == SW_MISSING;
     int e = st == MG_ERR_IO ? MG_EXIT_IO : st == MG_ERR_INPUT ? MG_EXIT_INPUT : MG_EXIT_RUN;
     if (e == MG_EXIT_IO || (e == MG_EXIT_INPUT && worst != MG_EXIT_IO) ||
         (e == MG_EXIT_RUN && worst == MG_EXIT_OK))

@@ -5,7 +5,8 @@
  * with --format hdf5 the sweep table and both statistics tables in
  * DIR/sweep.h5 (include/maglev/table.h). Only realisations whose run ended
  * with a status >= 0 (ok, equilibrium, event) enter the statistics; the
- * others are counted in n_failed. */
+ * others are counted in n_failed, the realisations without a row (not_run:
+ * --merge of a sweep killed or still running) in n_not_run. */
 #include <errno.h>
 #include <math.h>
 #include <stdio.h>
@@ -152,7 +153,7 @@ int sw_stats_write(const Sweep* S, const SwTable* T, char* err, size_t errsz) {
   }
 
   /* statistics per point and metric */
-  int c_pt = 0, c_pp = 0, c_met = 0, c_n = 0, c_nf = 0, c_mean = 0, c_pct = 0;
+  int c_pt = 0, c_pp = 0, c_met = 0, c_n = 0, c_nf = 0, c_nn = 0, c_mean = 0, c_pct = 0;
   if (with_stats && !bad) {
     st.t = (mgTable){"stats", np * S->nm, 0, st.col};
     c_pt = build_col(&st, "point", 0);
@@ -160,6 +161,7 @@ int sw_stats_write(const Sweep* S, const SwTable* T, char* err, size_t errsz) {
     c_met = build_col(&st, "metric", 1);
     c_n = build_col(&st, "n", 0);
     c_nf = build_col(&st, "n_failed", 0);
+    c_nn = build_col(&st, "n_not_run", 0);
     c_mean = build_col(&st, "mean", 0);
     const char* more[] = {"std", "mean_lo", "mean_hi", "min", "max"};
     for (int i = 0; i < 5 && !bad; i++) bad = build_col(&st, more[i], 0) < 0;
@@ -168,14 +170,16 @@ int sw_stats_write(const Sweep* S, const SwTable* T, char* err, size_t errsz) {
       snprintf(pname[i], sizeof(pname[i]), "p%g", S->pct[i]);
       bad = build_col(&st, pname[i], 0) < 0;
     }
-    bad = bad || c_met < 0 || c_n < 0 || c_nf < 0 || c_mean < 0;
+    bad = bad || c_met < 0 || c_n < 0 || c_nf < 0 || c_nn < 0 || c_mean < 0;
     for (long p = 0; p < np && !bad; p++)
       for (int j = 0; j < S->nm && !bad; j++) {
-        long row = p * S->nm + j, n = 0, nf = 0;
+        long row = p * S->nm + j, n = 0, nf = 0, nn = 0;
         for (long r = 0; r < nr; r++) {
           long k = p * nr + r;
           if (T->status[k] >= 0)
             x[n++] = T->metric[k * S->nm + j];
+          else if (T->status[k] == SW_MISSING)
+            nn++;
           else
             nf++;
         }
@@ -190,6 +194,7 @@ int sw_stats_write(const Sweep* S, const SwTable* T, char* err, size_t errsz) {
         st.str[c_met][row] = S->mt[j].spec;
         st.num[c_n][row] = s.n;
         st.num[c_nf][row] = (double)nf;
+        st.num[c_nn][row] = (double)nn;
         double v[6] = {s.mean, s.std, s.mean_lo, s.mean_hi, s.min, s.max};
         for (int i = 0; i < 6; i++) st.num[c_mean + i][row] = v[i];
         for (int i = 0; i < S->npct; i++) st.num[c_pct + i][row] = q[i];
@@ -202,18 +207,20 @@ int sw_stats_write(const Sweep* S, const SwTable* T, char* err, size_t errsz) {
     int e_pt = build_col(&ex, "point", 0), e_pp = 0;
     bad = e_pt < 0 || point_cols(S, &ex, &e_pp);
     int e_lim = build_col(&ex, "limit", 1), e_n = build_col(&ex, "n", 0);
-    int e_nf = build_col(&ex, "n_failed", 0), e_k = build_col(&ex, "k", 0);
+    int e_nf = build_col(&ex, "n_failed", 0), e_nn = build_col(&ex, "n_not_run", 0);
+    int e_k = build_col(&ex, "k", 0);
     int e_p = build_col(&ex, "p", 0), e_lo = build_col(&ex, "p_lo", 0), e_hi = build_col(&ex, "p_hi", 0);
-    bad = bad || e_lim < 0 || e_n < 0 || e_nf < 0 || e_k < 0 || e_p < 0 || e_lo < 0 || e_hi < 0;
+    bad = bad || e_lim < 0 || e_n < 0 || e_nf < 0 || e_nn < 0 || e_k < 0 || e_p < 0 || e_lo < 0 || e_hi < 0;
     for (long p = 0; p < np && !bad; p++)
       for (int l = 0; l < S->nlim && !bad; l++) {
         const SwLimit* L = &S->lim[l];
-        long row = p * S->nlim + l, n = 0, nf = 0, kx = 0;
+        long row = p * S->nlim + l, n = 0, nf = 0, nn = 0, kx = 0;
         for (long r = 0; r < nr; r++) {
           long k = p * nr + r;
           double v = T->metric[k * S->nm + L->metric];
           if (T->status[k] < 0 || isnan(v)) {
-            nf += T->status[k] < 0;
+            nf += T->status[k] < 0 && T->status[k] != SW_MISSING;
+            nn += T->status[k] == SW_MISSING;
             continue;
           }
           n++;
@@ -229,6 +236,7 @@ int sw_stats_write(const Sweep* S, const SwTable* T, char* err, size_t errsz) {
         ex.str[e_lim][row] = L->spec;
         ex.num[e_n][row] = (double)n;
         ex.num[e_nf][row] = (double)nf;
+        ex.num[e_nn][row] = (double)nn;
         ex.num[e_k][row] = (double)kx;
         ex.num[e_p][row] = pr;
         ex.num[e_lo][row] = lo;
