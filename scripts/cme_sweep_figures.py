@@ -6,11 +6,16 @@ usage: cme_sweep_figures.py SWEEP_DIR FIGDIR
 
 Reads SWEEP_DIR/sweep_stats.csv and sweep_exceed.csv (maglev sweep --seeds)
 and writes FIGDIR/cme_mc_p3.png (P3 vertical displacement minimum, vertical
-acceleration and lateral displacement maxima), FIGDIR/cme_mc_cabin.png
-(cabin r.m.s. and peak accelerations of the first car of the left train)
-against the speed, one line per car count: the mean over the seeds with its
-t interval (error bars) and the 5-95 % percentile band, and
-FIGDIR/cme_mc_numbers.json with every plotted number.
+acceleration and lateral displacement maxima on the girder axis and at the
+deck), FIGDIR/cme_mc_cabin.png (cabin r.m.s. and peak accelerations of the
+first car of the left train, unweighted) and FIGDIR/cme_mc_comfort.png (its
+comfort indices: ISO 2631 a_w and Sperling's Wz at mid-car, Wz over the
+front bogies) against the speed, one line per car count: the mean over the
+seeds with its t interval (error bars) and the 5-95 % percentile band;
+points without realisations (not run: a study cut short, merged with
+maglev sweep --merge) are left out and listed. FIGDIR/cme_mc_numbers.json
+holds every plotted number, the exceedance rows and the missing points;
+the Markdown table of docs/cme-validation.md goes to stdout.
 """
 import csv
 import json
@@ -28,10 +33,10 @@ def load(path):
 
 
 def series(stats, metric, scale):
-    """{ncar: (kmh[], mean[], lo[], hi[], p5[], p95[], n[])} of one metric."""
+    """{ncar: (kmh[], mean[], lo[], hi[], p5[], p95[], n[])} of one metric, by speed."""
     out = {}
-    for r in stats:
-        if r["metric"] != metric:
+    for r in sorted(stats, key=lambda r: (float(r["ncar"]), float(r["v"]))):
+        if r["metric"] != metric or int(float(r["n"])) == 0:
             continue
         c = int(float(r["ncar"]))
         s = out.setdefault(c, [[] for _ in range(7)])
@@ -69,10 +74,11 @@ def main(argv):
         print(f"{sweep}/sweep_stats.csv: missing or empty", file=sys.stderr)
         return 1
     nums = {}
-    fig, axs = plt.subplots(1, 3, figsize=(13, 3.8))
+    fig, axs = plt.subplots(1, 4, figsize=(17, 3.8))
     nums["P3.z:min [mm]"] = panel(axs[0], stats, "bridge.P3.z:min", 1e3, "min P3 z [mm]", "P3 vertical displacement, minimum")
     nums["P3.az:absmax [m/s2]"] = panel(axs[1], stats, "bridge.P3.az:absmax", 1, "max |P3 az| [m/s²]", "P3 vertical acceleration, peak")
-    nums["P3.y:absmax [mm]"] = panel(axs[2], stats, "bridge.P3.y:absmax", 1e3, "max |P3 y| [mm]", "P3 lateral displacement, peak")
+    nums["P3.y:absmax [mm]"] = panel(axs[2], stats, "bridge.P3.y:absmax", 1e3, "max |P3 y| [mm]", "P3 lateral displacement (axis), peak")
+    nums["P3D.y:absmax [mm]"] = panel(axs[3], stats, "bridge.P3D.y:absmax", 1e3, "max |P3D y| [mm]", "P3 lateral displacement (deck), peak")
     axs[0].legend(fontsize=7)
     fig.suptitle("Seed 000 double line, irregularity seeds: mean ± 95 % t interval, band 5–95 %", fontsize=10)
     fig.tight_layout()
@@ -82,13 +88,61 @@ def main(argv):
     nums["cabin.ay:rms [m/s2]"] = panel(axs[1], stats, "left.car1.cabin.ay:rms", 1, "r.m.s. ay [m/s²]", "cabin lateral acceleration, r.m.s.")
     nums["cabin.az:absmax [m/s2]"] = panel(axs[2], stats, "left.car1.cabin.az:absmax", 1, "max |az| [m/s²]", "cabin vertical acceleration, peak")
     axs[0].legend(fontsize=7)
-    fig.suptitle("Seed 000 double line, first car of the left train (unweighted; comfort indices: issue #14)", fontsize=10)
+    fig.suptitle("Seed 000 double line, first car of the left train, cabin CG (unweighted)", fontsize=10)
     fig.tight_layout()
     fig.savefig(os.path.join(figdir, "cme_mc_cabin.png"), dpi=90)
-    nums["exceed"] = [{k: e[k] for k in ("v", "ncar", "limit", "n", "n_failed", "k", "p", "p_lo", "p_hi")} for e in exceed]
+    fig, axs = plt.subplots(1, 4, figsize=(17, 3.8))
+    nums["floor_mid:aw_z [m/s2]"] = panel(axs[0], stats, "left.car1.floor_mid:aw_z", 1, "a_w,z [m/s²]", "mid-car floor, ISO 2631 a_w (Wb), vertical")
+    nums["floor_mid:wz_z"] = panel(axs[1], stats, "left.car1.floor_mid:wz_z", 1, "Wz", "mid-car floor, Sperling Wz, vertical")
+    nums["floor_mid:wz_y"] = panel(axs[2], stats, "left.car1.floor_mid:wz_y", 1, "Wz", "mid-car floor, Sperling Wz, lateral")
+    nums["floor_front:wz_z"] = panel(axs[3], stats, "left.car1.floor_front:wz_z", 1, "Wz", "front floor, Sperling Wz, vertical")
+    axs[0].legend(fontsize=7)
+    fig.suptitle("Seed 000 double line, first car of the left train: comfort indices (docs/comfort.md)", fontsize=10)
+    fig.tight_layout()
+    fig.savefig(os.path.join(figdir, "cme_mc_comfort.png"), dpi=90)
+    keys = ("v", "ncar", "limit", "n", "n_failed", "n_not_run", "k", "p", "p_lo", "p_hi")
+    nums["exceed"] = [{k: e.get(k) for k in keys} for e in exceed]
+    pts = {}
+    for r in stats:
+        pts.setdefault((int(float(r["ncar"])), round(float(r["v"]) * 3.6)), r)
+    nums["missing"] = [{"ncar": c, "kmh": k, "n": int(float(r["n"])), "n_failed": int(float(r["n_failed"])),
+                        "n_not_run": int(float(r.get("n_not_run", 0)))}
+                       for (c, k), r in sorted(pts.items()) if int(float(r.get("n_not_run", 0))) > 0]
     json.dump(nums, open(os.path.join(figdir, "cme_mc_numbers.json"), "w"), indent=1)
-    print(f"wrote {figdir}/cme_mc_p3.png, cme_mc_cabin.png, cme_mc_numbers.json")
+    table(stats, exceed)
+    print(f"wrote {figdir}/cme_mc_p3.png, cme_mc_cabin.png, cme_mc_comfort.png, cme_mc_numbers.json", file=sys.stderr)
     return 0
+
+
+def table(stats, exceed):
+    """The Markdown table of docs/cme-validation.md: mean [95 % t interval] per point."""
+    by = {}
+    for r in stats:
+        by.setdefault((int(float(r["ncar"])), round(float(r["v"]) * 3.6)), {})[r["metric"]] = r
+    ex = {}
+    for e in exceed:
+        ex.setdefault((int(float(e["ncar"])), round(float(e["v"]) * 3.6)), {})[e["limit"]] = e
+    cols = (("bridge.P3.z:min", 1e3, "min P3 z [mm]", ".3f"), ("bridge.P3.az:absmax", 1e3, "max \\|P3 az\\| [mm/s²]", ".2f"),
+            ("bridge.P3D.y:absmax", 1e6, "max \\|P3D y\\| [µm]", ".1f"), ("left.car1.cabin.az:rms", 1e3, "cabin az r.m.s. [mm/s²]", ".1f"),
+            ("left.car1.floor_mid:aw_z", 1e3, "a_w,z mid [mm/s²]", ".1f"), ("left.car1.floor_mid:wz_z", 1, "Wz z mid", ".3f"),
+            ("left.car1.floor_mid:wz_y", 1, "Wz y mid", ".3f"), ("left.car1.floor_front:wz_z", 1, "Wz z front", ".3f"))
+    lims = (("left.car1.ems1_1_1.1.gap:min<0.008", "P(gap < 8 mm)"), ("left.car1.floor_front:wz_z>2.5", "P(Wz front > 2.5)"))
+    print("| cars | km/h | n | " + " | ".join(c[2] for c in cols) + " | " + " | ".join(l[1] for l in lims) + " |")
+    print("|" + "---|" * (3 + len(cols) + len(lims)))
+    for key in sorted(by):
+        m = by[key]
+        n = int(float(next(iter(m.values()))["n"]))
+        if n == 0:
+            continue
+        cells = []
+        for name, sc, _, dig in cols:
+            r = m[name]
+            f = lambda x: f"{float(x) * sc:{dig}}"
+            cells.append(f"{f(r['mean'])} [{f(r['mean_lo'])}, {f(r['mean_hi'])}]")
+        for lim, _ in lims:
+            e = ex.get(key, {}).get(lim)
+            cells.append(f"{int(float(e['k']))}/{int(float(e['n']))} [{float(e['p_lo']):.2f}, {float(e['p_hi']):.2f}]" if e else "")
+        print(f"| {key[0]} | {key[1]} | {n} | " + " | ".join(cells) + " |")
 
 
 if __name__ == "__main__":

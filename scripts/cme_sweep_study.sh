@@ -58,11 +58,15 @@ ${MPIRUN:-} "$bin" sweep "$here/models/cme/double_line_3car_irregular.yaml" \
   --metric "${fl}_front:wz_z" \
   --limit "$gap:min<0.008" --limit "left.car1.cabin.az:absmax>0.25" \
   --limit "${fl}_front:wz_z>2.5" \
-  --format csv,hdf5 --out "$out" "${extra[@]}"
-echo "sweep done: $out/sweep.csv, sweep_stats.csv, sweep_exceed.csv" >&2
+  --format csv,hdf5 --out "$out" "${extra[@]}" || rc=$?
+# exit 4: a run failed or (MERGE=1 of a study cut short) was not run: the
+# tables and figures of the others still
+[ "${rc:=0}" -eq 0 ] || [ "$rc" -eq 4 ] || exit "$rc"
+echo "sweep done (exit $rc): $out/sweep.csv, sweep_stats.csv, sweep_exceed.csv" >&2
 if [ -n "$figdir" ]; then
   # Debian's interpreter (matplotlib) unless MAGLEV_PYTHON names one
   py="${MAGLEV_PYTHON:-python3}"
   [ -z "${MAGLEV_PYTHON:-}" ] && [ -x /usr/bin/python3 ] && py=/usr/bin/python3
   "$py" "$here/scripts/cme_sweep_figures.py" "$out" "$figdir"
 fi
+exit "$rc"
