@@ -9,7 +9,7 @@ and writes FIGDIR/cme_mc_p3.png (P3 vertical displacement minimum, vertical
 acceleration and lateral displacement maxima on the girder axis and at the
 deck), FIGDIR/cme_mc_cabin.png (cabin r.m.s. and peak accelerations of the
 first car of the left train, unweighted) and FIGDIR/cme_mc_comfort.png (its
-comfort indices: ISO 2631 a_w and Sperling's Wz at mid-car, Wz over the
+comfort indices: ISO 2631-1 a_w (Wk) and Sperling's Wz at mid-car, Wz over the
 front bogies) against the speed, one line per car count: the mean over the
 seeds with its t interval (error bars) and the 5-95 % percentile band;
 points without realisations (not run: a study cut short, merged with
@@ -92,7 +92,7 @@ def main(argv):
     fig.tight_layout()
     fig.savefig(os.path.join(figdir, "cme_mc_cabin.png"), dpi=90)
     fig, axs = plt.subplots(1, 4, figsize=(17, 3.8))
-    nums["floor_mid:aw_z [m/s2]"] = panel(axs[0], stats, "left.car1.floor_mid:aw_z", 1, "a_w,z [m/s²]", "mid-car floor, ISO 2631 a_w (Wb), vertical")
+    nums["floor_mid:aw_z [m/s2]"] = panel(axs[0], stats, "left.car1.floor_mid:aw_z", 1, "a_w,z [m/s²]", "mid-car floor, ISO 2631-1 a_w (Wk), vertical")
     nums["floor_mid:wz_z"] = panel(axs[1], stats, "left.car1.floor_mid:wz_z", 1, "Wz", "mid-car floor, Sperling Wz, vertical")
     nums["floor_mid:wz_y"] = panel(axs[2], stats, "left.car1.floor_mid:wz_y", 1, "Wz", "mid-car floor, Sperling Wz, lateral")
     nums["floor_front:wz_z"] = panel(axs[3], stats, "left.car1.floor_front:wz_z", 1, "Wz", "front floor, Sperling Wz, vertical")
