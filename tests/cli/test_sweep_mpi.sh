@@ -2,7 +2,8 @@
 # `mpirun -n 2 maglev sweep` (a build with MPI): the 2-rank sweep gives the
 # 1-rank sweep byte for byte (sweep.csv, the statistics, every run's
 # timeseries.csv), both ranks ran runs, and a sweep killed on one process
-# resumes on 2 ranks to the same bytes. mpirun runs with --oversubscribe
+# resumes on 2 ranks to the same bytes, and one killed on 2 ranks (SIGTERM)
+# resumes on 1 process to the same bytes. mpirun runs with --oversubscribe
 # (and --allow-run-as-root: CI runs as root). A maglev built without MPI
 # (-DMAGLEV_WITH_MPI=OFF) started by mpirun -n 2 refuses with exit 2 and
 # says why (every process would run the whole sweep); skipped (exit 77)
@@ -71,4 +72,31 @@ grep -q "20 runs ($n done, $((20 - n)) to run)" "$work/resume.log" && pass "resu
 cmp -s "$work/one/sweep.csv" "$work/cut/sweep.csv" && cmp -s "$work/one/sweep_stats.csv" "$work/cut/sweep_stats.csv" &&
   pass "killed on 1 process + resumed on 2 ranks = 1 process: sweep.csv and sweep_stats.csv byte for byte" ||
   failm "resumed table differs"
+
+# killed on 2 ranks (SIGTERM to mpirun, as a batch system's time limit
+# does), resumed on 1 process with 2 workers
+setsid "${mpi[@]}" "$bin" "${args[@]}" --out "$work/cut2" > "$work/cut2.log" 2>&1 &
+pid=$!
+for _ in $(seq 1 1000); do
+  [ "$(cat "$work"/cut2/rows/rank*.csv 2> /dev/null | wc -l)" -ge 6 ] && break
+  sleep 0.02
+done
+kill -TERM -- "-$pid" 2> /dev/null
+wait "$pid" 2> /dev/null
+sleep 0.5
+n=$(cat "$work"/cut2/rows/rank*.csv | wc -l)
+[ "$n" -ge 6 ] && [ "$n" -lt 20 ] && [ ! -e "$work/cut2/sweep.csv" ] && pass "2 ranks killed by SIGTERM after $n of 20 runs, no sweep.csv" ||
+  failm "2 ranks killed after $n of 20 runs"
+left=$(pgrep -f -- "--out $work/cut2" | wc -l)
+[ "$left" -eq 0 ] && pass "no rank or worker process left after the SIGTERM" || failm "$left processes of the killed sweep left"
+# (a worker may die of the SIGTERM before its rank: a crashed row, run again)
+nc=$(cat "$work"/cut2/rows/rank*.csv | grep -c ",crashed,")
+"$bin" "${args[@]}" --jobs 2 --out "$work/cut2" --resume > "$work/resume2.log" 2>&1
+grep -q "20 runs ($((n - nc)) done, $((20 - n + nc)) to run)" "$work/resume2.log" &&
+  [ "$(grep -c "^maglev sweep: run .*/20: " "$work/resume2.log")" -eq $((20 - n + nc)) ] &&
+  pass "resume on 1 process: $((n - nc)) done, $((20 - n + nc)) computed ($nc crashed by the SIGTERM among them)" ||
+  failm "resume line: $(head -2 "$work/resume2.log")"
+cmp -s "$work/one/sweep.csv" "$work/cut2/sweep.csv" && cmp -s "$work/one/sweep_stats.csv" "$work/cut2/sweep_stats.csv" &&
+  pass "killed on 2 ranks + resumed on 1 process = 1 process: sweep.csv and sweep_stats.csv byte for byte" ||
+  failm "resumed table differs (killed on 2 ranks)"
 exit $fail
