@@ -115,6 +115,7 @@ enum { MG_PROP_E_CONV = 0, MG_PROP_E_DRAWN, MG_PROP_E_RECOVERED, MG_PROP_E_LOSS,
   X(mgMagnetKin, kin, z.nmagpt, "magnet point kinematics")                                   \
   X(double, fa, z.nmagpt, "N, axial magnet force")                                           \
   X(double, fl, z.nmagpt, "N, lateral magnet force")                                         \
+  X(double, pt_dir, 3 * z.nmagpt, "(nmagpt x 3) unit direction of fa (vehicle axes)")        \
   X(double, coil_u, z.ncoil, "V, coil drive from the controllers")                           \
   X(double, coil_i, z.ncoil, "A, coil currents measured by the controllers")                 \
   X(double, rate_est, z.nmagpt, "m/s, controllers' gap-rate estimates")                      \

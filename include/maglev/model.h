@@ -149,6 +149,7 @@ typedef struct mgModelSizes {
   X(int, body_vehicle, z.nbody, "vehicle of each body")                                           \
   X(int, body_group, z.nbody, "include instance of each body, -1 main file")                      \
   X(int, body_root, z.nbody, "root body of each body, -1 fixed to the track")                     \
+  X(int, body_exact, z.nbody, "1: exact rotations (seed 001 eqs 2, 14-19), mgtRotations")          \
   X(int, root_dof, 6 * z.nbody, "(nbody x 6) coordinate of each root DOF, -1 not free")           \
   X(double, body_T, 36 * z.nbody, "(nbody x 36) row-major 6x6: u_body = T u_root")                \
   X(mgPointMap, body_cg, z.nbody, "map of each body's CG")                                        \
@@ -195,6 +196,7 @@ typedef struct mgModelSizes {
   X(double, mag_lateral, 3 * z.nmag, "(nmag x 3) unit lateral direction")                         \
   X(double, mag_length, z.nmag, "m, magnet length for distributed loads (0: point)")              \
   X(double, mag_lateral_shift, z.nmag, "m, staggered lateral offset")                             \
+  X(int, mag_gap_model, z.nmag, "mgtGapModel: axis projection or gap vector (seed 001 eq. 7)")    \
   X(double, mag_sensor_freq, z.nmag, "Hz, accelerometer natural frequency")                       \
   X(double, mag_sensor_zeta, z.nmag, "accelerometer damping ratio")                               \
   X(int, mag_comp_curve, z.nmag, "1: v^2 kappa removed from the lateral acceleration feedback")   \

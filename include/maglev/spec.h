@@ -29,6 +29,12 @@ typedef struct mgSrcLoc {
 /* Degrees of freedom of a rigid body relative to the track-following frame. */
 typedef enum mgtDof { MG_DOF_X = 0, MG_DOF_Y, MG_DOF_Z, MG_DOF_ROLL, MG_DOF_PITCH, MG_DOF_YAW } mgtDof;
 
+/* Rotation kinematics of a root body: small angles (linear point maps, the
+ * rotational velocities are the angle rates) or exact (seed 001 eqs 2,
+ * 14-19: roll-pitch-yaw matrix, Euler's equations with the gyroscopic terms;
+ * the rotational velocity states are the body-axis rates omega_x, y, z). */
+typedef enum mgtRotations { MG_ROT_SMALL = 0, MG_ROT_EXACT = 1 } mgtRotations;
+
 typedef struct mgSpecBody {
   char name[MG_NAME_MAX];
   double mass;            /* kg */
@@ -36,7 +42,8 @@ typedef struct mgSpecBody {
   double pos[3];          /* m, CG in the vehicle frame at the nominal state */
   unsigned char free[6];  /* 1 = DOF free: x y z roll pitch yaw */
   double q0[6];           /* m, rad: initial offset from the nominal state */
-  double v0[6];           /* m/s, rad/s: initial velocity */
+  double v0[6];           /* m/s, rad/s: initial velocity (exact: body rates) */
+  int rotations;          /* mgtRotations */
   int vehicle;            /* index into mgSpec.vehicle */
   int group;              /* top-level include instance (a car of a train), -1: main file */
   mgSrcLoc loc;
@@ -60,6 +67,13 @@ typedef struct mgSpecConnection {
   mgSrcLoc loc;
 } mgSpecConnection;
 
+/* How a magnet's gap is measured: axis: the projection of the relative
+ * displacement on the nominal axis, the force along the axis; vector: seed
+ * 001 eqs (1), (7), (8): the length of the lateral-vertical part of the
+ * vector from the magnet point to the displaced rail point (S0 along the
+ * axis at the nominal state), the force along that vector. */
+typedef enum mgtGapModel { MG_GAP_AXIS = 0, MG_GAP_VECTOR = 1 } mgtGapModel;
+
 typedef enum mgtRail { MG_RAIL_AUTO = 0, MG_RAIL_LEFT = 1, MG_RAIL_RIGHT = 2 } mgtRail;
 
 /* A magnet unit: one magnet model instance acting at one or more force points
@@ -82,6 +96,7 @@ typedef struct mgSpecMagnet {
   double cant;            /* rad, cant angle about the vehicle x axis (already applied to axis/lateral) */
   int line;               /* guideway line index */
   int rail;    /* mgtRail: which rail's irregularity the magnet sees */
+  int gap_model;          /* mgtGapModel */
   int accel;              /* mgtAccelModel for acceleration feedback */
   double sensor_mass;     /* kg, accelerometer proof mass */
   double sensor_freq;     /* Hz, accelerometer natural frequency */

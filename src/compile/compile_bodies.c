@@ -48,6 +48,33 @@ static int build_tree(const mgSpec* s, int* parent, int* order, char* err, size_
   return 0;
 }
 
+/* exact rotations (seed 001 eqs 2, 14-19): a free root body with roll,
+ * pitch and yaw free, without rigid attachments, connections or contacts
+ * (their point maps are linear) and not on a free-speed vehicle */
+static int check_exact(const mgSpec* s, const int* parent, char* err, size_t errsz) {
+  for (int b = 0; b < s->nbody; b++) {
+    const mgSpecBody* bd = &s->body[b];
+    if (bd->rotations != MG_ROT_EXACT) continue;
+    const char* why = NULL;
+    if (parent[b] != -2) why = "is rigidly attached";
+    else if (!bd->free[3] || !bd->free[4] || !bd->free[5])
+      why = "needs roll, pitch and yaw free";
+    else if (bd->vehicle >= 0 && bd->vehicle < s->nvehicle &&
+             s->vehicle[bd->vehicle].speed_mode == MG_SPEED_FREE)
+      why = "is on a free-speed vehicle";
+    for (int c = 0; c < s->nconn && !why; c++)
+      if (s->conn[c].body1 == b || s->conn[c].body2 == b) why = "has a connection";
+    for (int c = 0; c < s->ncontact && !why; c++)
+      if (s->contact[c].body == b) why = "has a contact";
+    if (why)
+      return mg_cerr(err, errsz, &bd->loc, "rotations",
+                     "body '%s' with exact rotations %s (supported: a free root body with "
+                     "magnets only)",
+                     bd->name, why);
+  }
+  return 0;
+}
+
 /* the tree into fresh arrays (caller frees) */
 static int tree_alloc(const mgSpec* s, int** parent, int** order, char* err, size_t errsz) {
   *parent = malloc(((size_t)s->nbody + 1) * sizeof(int));
@@ -98,10 +125,12 @@ int mg_compile_bodies(const mgSpec* s, mgModel* m, char* err, size_t errsz) {
   int nb = s->nbody, ndof = 0;
   int *parent = NULL, *order = NULL;
   int rc = tree_alloc(s, &parent, &order, err, errsz);
+  if (!rc) rc = check_exact(s, parent, err, errsz);
   if (rc) goto done;
   for (int b = 0; b < nb; b++) {
     const mgSpecBody* bd = &s->body[b];
     memcpy(m->body_name[b], bd->name, MG_NAME_MAX);
+    m->body_exact[b] = bd->rotations == MG_ROT_EXACT;
     m->body_mass[b] = bd->mass;
     memcpy(&m->body_inertia[3 * b], bd->inertia, sizeof(bd->inertia));
     memcpy(&m->body_pos[3 * b], bd->pos, sizeof(bd->pos));

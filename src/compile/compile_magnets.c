@@ -87,6 +87,7 @@ int mg_compile_magnets(const mgSpec* s, mgModel* m, char* err, size_t errsz) {
     memcpy(&m->mag_lateral[3 * u], g->lateral, sizeof(g->lateral));
     m->mag_length[u] = g->length;
     m->mag_lateral_shift[u] = g->lateral_shift;
+    m->mag_gap_model[u] = g->gap_model;
     m->mag_sensor_freq[u] = g->sensor_freq;
     m->mag_sensor_zeta[u] = g->sensor_zeta;
     m->mag_comp_curve[u] = g->compensate_curve;

@@ -7,7 +7,8 @@
 
 static const char* const body_keys[] = {"name",   "mass",    "inertia",          "position",
                                         "dof",    "initial", "initial_velocity", "vehicle",
-                                        "repeat", NULL};
+                                        "rotations", "repeat", NULL};
+static const char* const rot_names[] = {"small", "exact", NULL};
 static const char* const dof_names[] = {"x", "y", "z", "roll", "pitch", "yaw", NULL};
 
 static int load_dof(mgLoad* L, mgYNode* map, unsigned char free_[6]) {
@@ -86,7 +87,8 @@ int mg_load_body(mgLoad* L, mgYNode* m, int index) {
   if (mg_load_vec3(L, m, "inertia", NULL, MG_LD_POSITIVE | (rot ? MG_LD_REQUIRED : 0), ctx,
                    b->inertia) ||
       mg_load_vec3(L, m, "position", NULL, 0, ctx, b->pos) ||
-      load_q6(L, m, "initial", ctx, b->q0) || load_q6(L, m, "initial_velocity", ctx, b->v0))
+      load_q6(L, m, "initial", ctx, b->q0) || load_q6(L, m, "initial_velocity", ctx, b->v0) ||
+      mg_load_enum(L, m, "rotations", rot_names, MG_ROT_SMALL, &b->rotations))
     return -1;
   mgYNode* pn = mg_ymap_get(m, "position");
   for (int i = 0; i < 3; i++) {

@@ -28,7 +28,8 @@ static int default_line(const mgLoad* L, int body) {
 static const char* const mag_keys[] = {
     "name",  "model",  "body",   "point",  "points",        "point_names", "axis",    "lateral",
     "cant",  "S0",     "F0",     "length", "lateral_shift", "line",        "enabled", "rail",
-    "accel", "sensor", "compensate_curve", "compensate_gravity", "controller", "repeat", NULL};
+    "accel", "sensor", "compensate_curve", "compensate_gravity", "controller", "gap", "repeat", NULL};
+static const char* const gap_names[] = {"axis", "vector", NULL}; /* mgtGapModel order */
 #define NMAGKEYS ((int)(sizeof(mag_keys) / sizeof(mag_keys[0])) - 1)
 
 static const char* const accel_names[] = {"ideal", "sensor", NULL};
@@ -384,6 +385,7 @@ int mg_load_magnet(mgLoad* L, mgYNode* m, int index) {
       mg_load_line_ref(L, m, "line", &g->line) ||
       (!mg_ymap_get(m, "line") && (g->line = default_line(L, g->body), 0)) ||
       mg_load_enum(L, m, "rail", rail_names, MG_RAIL_AUTO, &g->rail) ||
+      mg_load_enum(L, m, "gap", gap_names, MG_GAP_AXIS, &g->gap_model) ||
       mg_load_bool(L, m, "enabled", 1, &g->enabled) ||
       mg_load_bool(L, m, "compensate_curve", 0, &g->compensate_curve) ||
       mg_load_bool(L, m, "compensate_gravity", 0, &g->compensate_gravity) ||

@@ -85,6 +85,20 @@ static void contact_forces(const mgModel* m, mgData* d, const double* q, const d
   }
 }
 
+/* displacement and velocity (vehicle axes) of point p of unit u: the
+ * linear point map, or the exact kinematics of eq. (1) */
+static void point_motion(const mgModel* m, int u, int p, const double* q, const double* qd,
+                         double uu[3], double vv[3]) {
+  int b = m->mag_body[u];
+  if (b >= 0 && m->body_exact[b]) {
+    mg_exact_point(m, b, &m->pt_body[3 * p], q, qd, NULL, uu, vv, NULL);
+    return;
+  }
+  const mgPointMap* pm = &m->pt_map[p];
+  mg_map_apply(pm->P, pm->dof, q, uu);
+  mg_map_apply(pm->P, pm->dof, qd, vv);
+}
+
 /* phase 1 of the magnets: kinematics of every point and forces */
 static int magnet_forces(const mgModel* m, mgData* d, double t, const double* x) {
   const double* q = x;
@@ -96,10 +110,8 @@ static int magnet_forces(const mgModel* m, mgData* d, double t, const double* x)
     int p0 = m->mag_pt0[u];
     for (int i = 0; i < mu->npoint; i++) {
       int p = p0 + i;
-      const mgPointMap* pm = &m->pt_map[p];
-      double uu[3], vv[3];
-      mg_map_apply(pm->P, pm->dof, q, uu);
-      mg_map_apply(pm->P, pm->dof, qd, vv);
+      double uu[3], vv[3], *dir = &d->pt_dir[3 * p];
+      point_motion(m, u, p, q, qd, uu, vv);
       mgMagnetKin* k = &d->kin[p];
       /* guideway displacement w (vehicle axes) and its rate at the point */
       const double* w = &d->pt_w[6 * p];
@@ -109,6 +121,18 @@ static int magnet_forces(const mgModel* m, mgData* d, double t, const double* x)
       k->track_acc = 0; /* set in phase 2 */
       k->gap = S0 - k->disp + k->track;
       k->gapdot = -mg_dot3(axis, vv) + mg_dot3(axis, wr);
+      memcpy(dir, axis, 3 * sizeof(double));
+      if (m->mag_gap_model[u] == MG_GAP_VECTOR) {
+        /* seed 001 eqs (1), (7), (8): r = r_b + r_g - (r_c + T r_a), the gap
+         * its lateral-vertical length, the force along it */
+        double ry = S0 * axis[1] + wv[1] - uu[1], rz = S0 * axis[2] + wv[2] - uu[2];
+        double h = sqrt(ry * ry + rz * rz);
+        dir[0] = 0;
+        dir[1] = h > 0 ? ry / h : axis[1];
+        dir[2] = h > 0 ? rz / h : axis[2];
+        k->gap = h;
+        k->gapdot = dir[1] * (wr[1] - vv[1]) + dir[2] * (wr[2] - vv[2]);
+      }
       k->shift = mg_dot3(lat, uu) + lshift - mg_dot3(lat, wv);
       k->shiftdot = mg_dot3(lat, vv) - mg_dot3(lat, wr);
       int si = m->pt_sensor[p];
@@ -125,11 +149,16 @@ static int magnet_forces(const mgModel* m, mgData* d, double t, const double* x)
       if (r > 0) mg_warning(d, MG_WARN_GAP_CLOSED, t, p0, d->kin[p0].gap);
       return r;
     }
+    int b = m->mag_body[u];
     for (int i = 0; i < mu->npoint; i++) {
       int p = p0 + i;
       double f[3];
-      for (int a = 0; a < 3; a++) f[a] = d->fa[p] * axis[a] + d->fl[p] * lat[a];
-      mg_apply_force(m, d, &m->pt_map[p], m->mag_body[u], f, d->Q);
+      const double* dir = &d->pt_dir[3 * p];
+      for (int a = 0; a < 3; a++) f[a] = d->fa[p] * dir[a] + d->fl[p] * lat[a];
+      if (b >= 0 && m->body_exact[b])
+        mg_exact_force(m, b, &m->pt_body[3 * p], q, f, d->Q);
+      else
+        mg_apply_force(m, d, &m->pt_map[p], b, f, d->Q);
     }
   }
   return 0;
@@ -160,8 +189,14 @@ static int magnet_derivs(const mgModel* m, mgData* d, double t, const double* x,
     for (int i = 0; i < mu->npoint; i++) {
       int p = p0 + i;
       const mgPointMap* pm = &m->pt_map[p];
+      int b = m->mag_body[u];
       double aa[3];
-      mg_map_apply(pm->P, pm->dof, d->qacc, aa);
+      if (b >= 0 && m->body_exact[b]) {
+        double uu[3], vv[3];
+        mg_exact_point(m, b, &m->pt_body[3 * p], x, x + m->z.ndof, d->qacc, uu, vv, aa);
+      } else {
+        mg_map_apply(pm->P, pm->dof, d->qacc, aa);
+      }
       double acc = mg_track_frame_accel(m, d, p, x, mg_dot3(axis, aa));
       const double* w = &d->pt_w[6 * p];
       double wa[3] = {0, w[4], w[5]};
@@ -252,12 +287,15 @@ int mg_forward(const mgModel* m, mgData* d, const mgGuideway* gw, double t, cons
       mg_guideway_inputs(m, d, NULL, g.Y, g.V, d->st_acc, 1);
     }
   }
+  /* exact bodies: the gyroscopic terms of Euler's equations (seed 001 eqs 14-16) */
+  if (nd) mg_exact_gyro(m, qd, d->Q);
   if (nd) accelerations(m, d);
   /* free vehicles: their accelerations and the coupled q'' */
   if (m->lon_x >= 0) mg_longitudinal_accel(m, d, t, x, xdot);
   if (nd) {
     memcpy(xdot, qd, (size_t)nd * sizeof(double));
     memcpy(xdot + nd, d->qacc, (size_t)nd * sizeof(double));
+    mg_exact_rates(m, q, qd, xdot); /* seed 001 eqs (17)-(19) */
   }
   r = magnet_derivs(m, d, t, x, xdot);
   if (r) return r;

@@ -35,6 +35,29 @@ static inline double mg_dot3(const double* a, const double* b) {
 /* y := M^-1 y (ndof) with the factors of the per-root blocks of M (mass_solve.c). */
 void mg_mass_solve(const mgModel* m, double* y);
 
+/* ---- body_exact.c: exact rotations of a root body (seed 001 eqs 1-19) */
+
+/* Seed 001 eq. (2): T (3x3 row-major), carbody axes to vehicle (inertial)
+ * axes, from roll phi, pitch theta, yaw psi (rad). */
+void mg_rpy_matrix(double phi, double theta, double psi, double T[9]);
+
+/* Displacement u (m), velocity v (m/s, may be NULL) and, with qdd, the
+ * acceleration a (m/s^2) in vehicle axes of the point at arm ra (m, carbody
+ * axes from the CG) of exact body b (eq. 1): u = r_c + T r_a - r_a. */
+void mg_exact_point(const mgModel* m, int b, const double ra[3], const double* q,
+                    const double* qd, const double* qdd, double u[3], double v[3], double a[3]);
+
+/* Q += the generalised force of f (N, vehicle axes) at arm ra of exact body
+ * b: f on the free translations, r_a x T^T f (eqs 9, 11) on the body rates. */
+void mg_exact_force(const mgModel* m, int b, const double ra[3], const double* q,
+                    const double f[3], double* Q);
+
+/* Q += the gyroscopic terms of eqs (14)-(16) of every exact body. */
+void mg_exact_gyro(const mgModel* m, const double* qd, double* Q);
+
+/* qdot (ndof) of the angles of every exact body from the rates (eqs 17-19). */
+void mg_exact_rates(const mgModel* m, const double* q, const double* qd, double* qdot);
+
 /* ---- guideway_inputs.c: the guideway as seen by the vehicle */
 
 /* Chainage, speed and acceleration of every vehicle frame at t (d->veh_*);

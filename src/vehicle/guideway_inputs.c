@@ -211,7 +211,7 @@ int mg_guideway_loads(const mgModel* m, mgData* d, double* f) {
     int mu = m->pt_mag[p];
     int l = m->mag_line[mu];
     if (!m->mag_enabled[mu] || m->line_st[l] < 0) continue;
-    const double* axis = &m->mag_axis[3 * mu];
+    const double* axis = &d->pt_dir[3 * p]; /* the force direction (mag_axis or eq. 8) */
     const double* lat = &m->mag_lateral[3 * mu];
     double dir = m->veh_dir[m->pt_vehicle[p]];
     double Fy = d->fa[p] * axis[1] + d->fl[p] * lat[1];

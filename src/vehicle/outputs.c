@@ -46,8 +46,16 @@ double mg_channel_value(const mgModel* m, const mgData* d, int k) {
 }
 
 double mg_gap_rigid(const mgModel* m, int p, const double* x) {
-  int u = m->pt_mag[p];
+  int u = m->pt_mag[p], b = m->mag_body[u];
   double w[3];
-  mg_map_apply(m->pt_map[p].P, m->pt_map[p].dof, x, w);
-  return m->mag_unit[u].S0 - mg_dot3(&m->mag_axis[3 * u], w);
+  if (b >= 0 && m->body_exact[b])
+    mg_exact_point(m, b, &m->pt_body[3 * p], x, x + m->z.ndof, NULL, w, NULL, NULL);
+  else
+    mg_map_apply(m->pt_map[p].P, m->pt_map[p].dof, x, w);
+  const double *axis = &m->mag_axis[3 * u], S0 = m->mag_unit[u].S0;
+  if (m->mag_gap_model[u] == MG_GAP_VECTOR) { /* seed 001 eq. (7) */
+    double ry = S0 * axis[1] - w[1], rz = S0 * axis[2] - w[2];
+    return sqrt(ry * ry + rz * rz);
+  }
+  return S0 - mg_dot3(axis, w);
 }
