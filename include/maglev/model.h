@@ -135,6 +135,7 @@ typedef struct mgModelSizes {
   int nlonx;              /* longitudinal states (the last of x, from lon_x) */
   int nprop, nprpt, nexc; /* propulsion units, their thrust points, their excitation magnets */
   int nres, nrespt;       /* resistances, their eddy-current points */
+  int ndist, ndtab;       /* disturbance loads, their table points */
   int nseg, nstop;        /* control centre: speed-limit segments, platform marks */
 } mgModelSizes;
 
@@ -182,6 +183,18 @@ typedef struct mgModelSizes {
   X(double, contact_c, z.ncontact, "N s/m, normal damping per point")                             \
   X(double, contact_mu, z.ncontact, "Coulomb friction coefficient")                               \
   X(double, contact_vslip, z.ncontact, "m/s, friction regularisation velocity")                   \
+  /* disturbance loads (seed 001 §2.1.3: cross-wind gusts) */                                    \
+  X(mgName, dist_name, z.ndist, "disturbance names")                                              \
+  X(int, dist_body, z.ndist, "body of each disturbance")                                          \
+  X(int, dist_shape, z.ndist, "mgtDistShape")                                                     \
+  X(double, dist_t0, z.ndist, "s, start")                                                         \
+  X(double, dist_T, z.ndist, "s, gust length (cosine) or rise time (step)")                       \
+  X(double, dist_force, 3 * z.ndist, "(ndist x 3) N, peak force at the CG (vehicle axes)")        \
+  X(double, dist_moment, 3 * z.ndist, "(ndist x 3) N m, peak moment (rotational coordinates)")    \
+  X(int, dist_tab0, z.ndist, "first table point of each disturbance")                             \
+  X(int, dist_ntab, z.ndist, "table points of each disturbance")                                  \
+  X(double, dtab_t, z.ndtab, "s, table times")                                                    \
+  X(double, dtab_g, z.ndtab, "table factors")                                                     \
   X(int, cpt_contact, z.ncpt, "contact of each contact point")                                    \
   X(mgPointMap, cpt_map, z.ncpt, "map of each contact point")                                     \
   /* magnet units */                                                                              \

@@ -129,6 +129,31 @@ typedef struct mgSpecContact {
   mgSrcLoc loc;
 } mgSpecContact;
 
+/* Time shapes of a disturbance load (seed 001 §2.1.3: cross-wind gusts). */
+typedef enum mgtDistShape {
+  MG_DIST_COSINE = 0, /* (1 - cos(2 pi (t - t0)/T))/2 for t0 <= t <= t0 + T, else 0 */
+  MG_DIST_STEP = 1,   /* 0 before t0, then a linear rise over T (T = 0: a jump) to 1 */
+  MG_DIST_TABLE = 2   /* a table g(t), linear between its points, held outside */
+} mgtDistShape;
+
+/* An external load on a body's CG (seed 001 eqs 12, 16: the cross-wind side
+ * force F_w and yaw moment M_w): force(t) = g(t) force, moment(t) = g(t)
+ * moment, g the shape. The force is in vehicle axes; the moment acts on the
+ * rotational coordinates (carbody axes of an exact body, as eq. 16). */
+typedef struct mgSpecDisturbance {
+  char name[MG_NAME_MAX];
+  int body;               /* body index */
+  int shape;              /* mgtDistShape */
+  double t0;              /* s, start */
+  double T;               /* s, gust length (cosine) or rise time (step) */
+  double force[3];        /* N, peak force (vehicle axes) */
+  double moment[3];       /* N m, peak moment (roll, pitch, yaw) */
+  int ntab;               /* table points (MG_DIST_TABLE) */
+  double* tab_t;          /* (ntab) s, increasing */
+  double* tab_g;          /* (ntab) factor */
+  mgSrcLoc loc;
+} mgSpecDisturbance;
+
 /* zero, constant, profile: prescribed chainage (seed 004 §29.8.5); free: the
  * chainage and the speed are states driven by forces (longitudinal.h) */
 typedef enum mgtSpeedMode {
@@ -305,6 +330,8 @@ typedef struct mgSpec {
   mgSpecPropulsion* prop; /* propulsion units (free vehicles) */
   int nres;
   mgSpecResistance* res;  /* running resistances (free vehicles) */
+  int ndist;
+  mgSpecDisturbance* dist; /* disturbance loads (cross-wind gusts) */
   mgSpecControlCentre ccc; /* the control centre (nseg = nstop = 0: none) */
   mgSpecTrack track;
   mgSpecScenario scenario;

@@ -103,6 +103,8 @@ int mg_compile_sizes(const mgSpec* s, mgModelSizes* z, char* err, size_t errsz) 
   if (rc) return -1;
   z->nconn = s->nconn;
   z->ncontact = s->ncontact;
+  z->ndist = s->ndist;
+  for (int k = 0; k < s->ndist; k++) z->ndtab += s->dist[k].ntab;
   for (int c = 0; c < s->ncontact; c++) z->ncpt += s->contact[c].npoint;
   z->nmag = s->nmag;
   for (int u = 0; u < s->nmag; u++) {

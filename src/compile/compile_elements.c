@@ -37,5 +37,24 @@ int mg_compile_elements(const mgSpec* s, mgModel* m, char* err, size_t errsz) {
       mg_point_map_make(m, ct->body, &ct->point[3 * i], &m->cpt_map[k]);
     }
   }
+  /* disturbance loads */
+  int nt = 0;
+  for (int c = 0; c < s->ndist; c++) {
+    const mgSpecDisturbance* ds = &s->dist[c];
+    memcpy(m->dist_name[c], ds->name, MG_NAME_MAX);
+    m->dist_body[c] = ds->body;
+    m->dist_shape[c] = ds->shape;
+    m->dist_t0[c] = ds->t0;
+    m->dist_T[c] = ds->T;
+    memcpy(&m->dist_force[3 * c], ds->force, sizeof(ds->force));
+    memcpy(&m->dist_moment[3 * c], ds->moment, sizeof(ds->moment));
+    m->dist_tab0[c] = nt;
+    m->dist_ntab[c] = ds->ntab;
+    if (ds->ntab) {
+      memcpy(&m->dtab_t[nt], ds->tab_t, (size_t)ds->ntab * sizeof(double));
+      memcpy(&m->dtab_g[nt], ds->tab_g, (size_t)ds->ntab * sizeof(double));
+    }
+    nt += ds->ntab;
+  }
   return 0;
 }

@@ -136,6 +136,9 @@ double* mg_bind_dest(mgSpec* s, mgSpecBind* B, int region, int index, int off) {
     case MG_BR_RES:
       base = index < s->nres ? (char*)&s->res[index] : NULL;
       break;
+    case MG_BR_DIST:
+      base = index < s->ndist ? (char*)&s->dist[index] : NULL;
+      break;
     case MG_BR_MAGPT:
       return index < s->nmag && off < 3 * s->mag[index].npoint ? &s->mag[index].point[off] : NULL;
     case MG_BR_CONTPT:

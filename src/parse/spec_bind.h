@@ -63,7 +63,8 @@ enum {
   MG_BR_DEFVEH, /* the scenario's default vehicle (loading only) */
   MG_BR_DESC,   /* index: description (mgBindDesc) */
   MG_BR_PROP,   /* index: propulsion element, off: byte offset in it */
-  MG_BR_RES     /* index: resistance element */
+  MG_BR_RES,    /* index: resistance element */
+  MG_BR_DIST    /* index: disturbance element, off: byte offset in it */
 };
 
 /* how the value is computed from v, the expression's value */
@@ -149,7 +150,7 @@ typedef struct mgSpecBind {
   int npool, cappool;
   /* element counts at the end of loading (a spec whose arrays were
    * resized by the program has void bindings) */
-  int nbody, nconn, nmag, ncontact, nvehicle, nline, nprop, nres;
+  int nbody, nconn, nmag, ncontact, nvehicle, nline, nprop, nres, ndist;
   mgExpr* ex; /* evaluator of mg_spec_set (created on first use, not copied) */
 } mgSpecBind;
 

@@ -273,7 +273,7 @@ int mg_bind_end(mgLoad* L) {
     mgSpec* s = L->spec;
     B->nbody = s->nbody, B->nconn = s->nconn, B->nmag = s->nmag;
     B->ncontact = s->ncontact, B->nvehicle = s->nvehicle, B->nline = s->track.nline;
-    B->nprop = s->nprop, B->nres = s->nres;
+    B->nprop = s->nprop, B->nres = s->nres, B->ndist = s->ndist;
     if (!s->arena) rc = -1;
   }
   free(remap);
@@ -438,6 +438,7 @@ int mg_bind_addr(const mgLoad* L, const void* addr, mgBindDest* d) {
   MG_IN(s->track.line, L->cap_line, MG_BR_LINE)
   MG_IN(s->prop, L->cap_prop, MG_BR_PROP)
   MG_IN(s->res, L->cap_res, MG_BR_RES)
+  MG_IN(s->dist, L->cap_dist, MG_BR_DIST)
   MG_IN(L->defveh_w, 1, MG_BR_DEFVEH)
 #undef MG_IN
   return -1;

@@ -113,6 +113,16 @@ static void copy_longitudinal(mgCopy* k, const mgSpec* s) {
       c->res[i].loc = loc(k, s->res[i].loc);
     }
   }
+  if ((c->dist = dup_n(k, s->dist, s->ndist, sizeof(*s->dist)))) {
+    for (int i = 0; i < s->ndist; i++) c->dist[i].tab_t = c->dist[i].tab_g = NULL;
+    c->ndist = s->ndist;
+    for (int i = 0; i < s->ndist; i++) {
+      const mgSpecDisturbance* o = &s->dist[i];
+      c->dist[i].tab_t = dup_n(k, o->tab_t, o->ntab, sizeof(double));
+      c->dist[i].tab_g = dup_n(k, o->tab_g, o->ntab, sizeof(double));
+      c->dist[i].loc = loc(k, o->loc);
+    }
+  }
   c->ccc = s->ccc;
   c->ccc.seg = dup_n(k, s->ccc.seg, 3 * s->ccc.nseg, sizeof(double));
   c->ccc.stop = dup_n(k, s->ccc.stop, s->ccc.nstop, sizeof(double));

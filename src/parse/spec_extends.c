@@ -20,7 +20,7 @@
 
 static const char* const merged_maps[] = {"parameters", "scenario", "solver", "track", NULL};
 static const char* const merged_lists[] = {"include", "bodies",   "connections",
-                                           "magnets", "contacts", NULL};
+                                           "magnets", "contacts", "disturbances", NULL};
 
 static int in_list(const char* k, const char* const* l) {
   for (int i = 0; l[i]; i++)

@@ -57,6 +57,11 @@ void mg_spec_free(mgSpec* spec) {
   free(spec->prop);
   for (int i = 0; i < spec->nres; i++) free(spec->res[i].mag);
   free(spec->res);
+  for (int i = 0; i < spec->ndist; i++) {
+    free(spec->dist[i].tab_t);
+    free(spec->dist[i].tab_g);
+  }
+  free(spec->dist);
   free(spec->ccc.seg);
   free(spec->ccc.stop);
   for (int i = 0; spec->track.line && i < spec->track.nline; i++)

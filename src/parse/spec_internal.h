@@ -50,7 +50,7 @@ typedef struct mgLoad {
   char* stack[MG_INCLUDE_DEPTH_MAX + 2];            /* canonical paths of the open files */
   const char* stack_name[MG_INCLUDE_DEPTH_MAX + 2]; /* their names as opened */
   int cap_param;
-  int cap_body, cap_conn, cap_mag, cap_contact, cap_vehicle, cap_line, cap_prop, cap_res;
+  int cap_body, cap_conn, cap_mag, cap_contact, cap_vehicle, cap_line, cap_prop, cap_res, cap_dist;
   const mgSpecVehicle* defveh; /* speed/x0 defaults of vehicles (from scenario) */
   mgSpecVehicle* defveh_w;     /* the same while the scenario is read */
   struct mgParamOverride* gset; /* the --set list (all files) */
@@ -280,6 +280,7 @@ int mg_load_magnet(mgLoad* L, mgYNode* elem, int index);     /* spec_load_magnet
 int mg_load_include(mgLoad* L, mgYNode* elem, int index);    /* spec_load.c */
 int mg_load_propulsion(mgLoad* L, mgYNode* elem, int index); /* spec_load_longitudinal.c */
 int mg_load_resistance(mgLoad* L, mgYNode* elem, int index); /* spec_load_longitudinal.c */
+int mg_load_disturbance(mgLoad* L, mgYNode* elem, int index); /* spec_load_disturbance.c */
 /* `control_centre:` (main file; node NULL: none), spec_load_longitudinal.c */
 int mg_load_control_centre(mgLoad* L, mgYNode* node);
 

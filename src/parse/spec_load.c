@@ -16,7 +16,7 @@
 static const char* const top_keys[] = {"parameters",  "include",     "bodies",      "connections",
                                        "magnets",     "contacts",    "vehicles",    "track",
                                        "scenario",    "solver",      "description", "propulsion",
-                                       "resistances", "control_centre", NULL};
+                                       "resistances", "control_centre", "disturbances", NULL};
 static const char* const include_keys[] = {"file",   "prefix",  "offset", "parameters",
                                            "repeat", "vehicle", NULL};
 
@@ -182,7 +182,8 @@ static int load_file(mgLoad* L, const char* path, const mgParamOverride* ov, int
       mg_load_list(L, mg_ymap_get(root, "magnets"), "magnets", mg_load_magnet) ||
       mg_load_list(L, mg_ymap_get(root, "contacts"), "contacts", mg_load_contact) ||
       mg_load_list(L, mg_ymap_get(root, "propulsion"), "propulsion", mg_load_propulsion) ||
-      mg_load_list(L, mg_ymap_get(root, "resistances"), "resistances", mg_load_resistance))
+      mg_load_list(L, mg_ymap_get(root, "resistances"), "resistances", mg_load_resistance) ||
+      mg_load_list(L, mg_ymap_get(root, "disturbances"), "disturbances", mg_load_disturbance))
     goto done;
   rc = 0;
 done:

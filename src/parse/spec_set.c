@@ -582,7 +582,7 @@ static int targets(mgSpec* s, const char* name, int** t, int* nt, char* err, siz
   }
   if (s->nbody != B->nbody || s->nconn != B->nconn || s->nmag != B->nmag ||
       s->ncontact != B->ncontact || s->nvehicle != B->nvehicle || s->track.nline != B->nline ||
-      s->nprop != B->nprop || s->nres != B->nres) {
+      s->nprop != B->nprop || s->nres != B->nres || s->ndist != B->ndist) {
     snprintf(err, errsz, "%s: the spec's element arrays changed since it was loaded", name);
     return MG_ERR_INPUT;
   }

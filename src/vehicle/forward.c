@@ -272,6 +272,7 @@ int mg_forward(const mgModel* m, mgData* d, const mgGuideway* gw, double t, cons
   mg_track_frame_forces(m, d, t, d->Q);
   connection_forces(m, d, q, qd);
   contact_forces(m, d, q, qd);
+  mg_disturbance_forces(m, d, t, q, d->Q); /* cross-wind gusts, seed 001 eqs (12), (16) */
   int r = magnet_forces(m, d, t, x);
   if (r) return r;
   /* propulsion and running resistances of free vehicles */

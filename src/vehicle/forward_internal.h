@@ -58,6 +58,15 @@ void mg_exact_gyro(const mgModel* m, const double* qd, double* Q);
 /* qdot (ndof) of the angles of every exact body from the rates (eqs 17-19). */
 void mg_exact_rates(const mgModel* m, const double* q, const double* qd, double* qdot);
 
+/* ---- disturbance.c: time-shaped loads (seed 001 §2.1.3, cross-wind gusts) */
+
+/* The shape factor g(t) of disturbance k (mgtDistShape). */
+double mg_disturbance_factor(const mgModel* m, int k, double t);
+
+/* Q += the disturbance loads at t: g(t) force at the CG, g(t) moment on the
+ * rotational coordinates (carbody axes of an exact body). */
+void mg_disturbance_forces(const mgModel* m, mgData* d, double t, const double* q, double* Q);
+
 /* ---- guideway_inputs.c: the guideway as seen by the vehicle */
 
 /* Chainage, speed and acceleration of every vehicle frame at t (d->veh_*);
