@@ -41,6 +41,10 @@ typedef struct mgControlInput {
   int ncoil;
   const double* current;    /* (ncoil) A, coil currents */
   const double* disc;       /* (ndisc) the unit's discrete memory (sampled types), else NULL */
+  int npreview;             /* preview samples per point (type->preview), 0: none */
+  const double* preview;    /* (npoint x npreview) m/s^2, in sample(): the guideway's
+                               acceleration along each point's axis at the sample
+                               periods ahead, column-major per point (0: now) */
 } mgControlInput;
 
 typedef struct mgControllerType {
@@ -81,6 +85,12 @@ typedef struct mgControllerType {
   int (*ndisc)(const mgControllerUnit* c, const mgMagnetUnit* mag);
   int (*sample)(const mgControllerUnit* c, const mgMagnetUnit* mag, const mgControlInput* in,
                 const double* z, double* disc);
+  /* Optional preview of the guideway (sampled types): the number of samples
+   * per point the type wants in mgControlInput.preview at sample(), at the
+   * spacing of one sample period: value k is the mean acceleration along the
+   * point's axis of the guideway irregularity (rigid track) over
+   * [t + k T, t + (k + 1) T] at the point's speed. NULL: none. */
+  int (*npreview)(const mgControllerUnit* c, const mgMagnetUnit* mag);
   /* extra unit channels (voltage and its components, estimates, ...) */
   int nchannel;
   const mgMagnetChannel* channel;

@@ -120,6 +120,7 @@ enum { MG_PROP_E_CONV = 0, MG_PROP_E_DRAWN, MG_PROP_E_RECOVERED, MG_PROP_E_LOSS,
   X(double, coil_i, z.ncoil, "A, coil currents measured by the controllers")                 \
   X(double, rate_est, z.nmagpt, "m/s, controllers' gap-rate estimates")                      \
   X(double, disc, z.ndisc, "discrete memory of the sampled controllers (held drives, ...)")  \
+  X(double, preview, z.nprev, "m/s^2, guideway preview of the sampled controllers (at samples)") \
   X(double, contact_N, z.ncpt, "N, contact normal forces")                                   \
   X(double, conn_f, 3 * z.nconn, "(nconn x 3) N, connection force on body2")                 \
   X(double, conn_d, 3 * z.nconn, "(nconn x 3) m, connection deflection")                     \

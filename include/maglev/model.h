@@ -122,6 +122,7 @@ typedef struct mgModelSizes {
   int ncoil;              /* coils of all magnet units */
   int nunitch;            /* magnet and controller unit channels */
   int ndisc;              /* discrete memory of the sampled controllers */
+  int nprev;              /* guideway preview values of the sampled controllers (all points) */
   int nsensor;            /* mass-spring accelerometers */
   int nvehicle, nprofile; /* vehicles, speed-profile points of all vehicles */
   int nline;              /* guideway lines */
@@ -223,6 +224,8 @@ typedef struct mgModelSizes {
   X(int, mag_ch0, z.nmag, "offset of the unit's channels in mgData.unit_chan")                    \
   X(int, mag_disc0, z.nmag, "offset of the unit's discrete memory in mgData.disc")                 \
   X(int, mag_ndisc, z.nmag, "discrete memory of the unit's sampled controller (0: continuous)")    \
+  X(int, mag_prev0, z.nmag, "first guideway preview value of the unit in mgData.preview")           \
+  X(int, mag_nprev, z.nmag, "guideway preview values per point of the unit's controller (0: none)") \
   /* magnet force points */                                                                       \
   X(mgChanName, pt_name, z.nmagpt, "point names")                                                 \
   X(int, pt_mag, z.nmagpt, "unit of each point")                                                  \

@@ -55,6 +55,11 @@ static int ndisc_c(const mgControllerUnit* mc, const mgMagnetUnit* mu) {
   return period_c(mc) > 0 && mc->type->ndisc ? mc->type->ndisc(mc, mu) : 0;
 }
 
+/* guideway preview values per point (sampled controllers only) */
+static int nprev_c(const mgControllerUnit* mc, const mgMagnetUnit* mu) {
+  return period_c(mc) > 0 && mc->type->npreview ? mc->type->npreview(mc, mu) : 0;
+}
+
 int mg_compile_magnet_sizes(const mgSpec* s, mgModelSizes* z, char* err, size_t errsz) {
   int nz = 0;
   for (int u = 0; u < s->nmag; u++) {
@@ -65,6 +70,7 @@ int mg_compile_magnet_sizes(const mgSpec* s, mgModelSizes* z, char* err, size_t 
     z->ncoil += mu.ncoil;
     z->nunitch += mu.type->nchannel + (mc.type ? mc.type->nchannel : 0);
     z->ndisc += ndisc_c(&mc, &mu);
+    z->nprev += nprev_c(&mc, &mu) * mu.npoint;
     mg_controller_unit_release(&mc);
   }
   z->nx = 2 * z->ndof + nz + 2 * z->nsensor;
@@ -72,7 +78,7 @@ int mg_compile_magnet_sizes(const mgSpec* s, mgModelSizes* z, char* err, size_t 
 }
 
 int mg_compile_magnets(const mgSpec* s, mgModel* m, char* err, size_t errsz) {
-  int base = 2 * m->z.ndof, nz = 0, nch = 0, ncoil = 0, nsens = 0, p = 0, nw = 0;
+  int base = 2 * m->z.ndof, nz = 0, nch = 0, ncoil = 0, nsens = 0, p = 0, nw = 0, npv = 0;
   for (int u = 0; u < s->nmag; u++) {
     const mgSpecMagnet* g = &s->mag[u];
     mgMagnetUnit* mu = &m->mag_unit[u];
@@ -105,6 +111,9 @@ int mg_compile_magnets(const mgSpec* s, mgModel* m, char* err, size_t errsz) {
     m->mag_disc0[u] = nw;
     m->mag_ndisc[u] = ndisc_c(mc, mu);
     nw += m->mag_ndisc[u];
+    m->mag_prev0[u] = npv;
+    m->mag_nprev[u] = nprev_c(mc, mu);
+    npv += m->mag_nprev[u] * mu->npoint;
     double T = period_c(mc);
     if (T > 0 && !mc->type->sample)
       return mg_cerr(err, errsz, &g->ctrl_loc, "controller", "sampled controller %s has no sample()",

@@ -9,6 +9,7 @@ extern const mgControllerType mg_controller_observer_pd;
 extern const mgControllerType mg_controller_mpc;
 extern const mgControllerType mg_controller_pid;
 extern const mgControllerType mg_controller_pid_current;
+extern const mgControllerType mg_controller_preview_lqr;
 
 static const mgControllerType* const registry[] = {
     &mg_controller_pd_ia,
@@ -16,13 +17,14 @@ static const mgControllerType* const registry[] = {
     &mg_controller_mpc,
     &mg_controller_pid,
     &mg_controller_pid_current,
+    &mg_controller_preview_lqr,
 };
 #define NREG ((int)(sizeof(registry) / sizeof(registry[0])))
 
 /* registry names, NULL-terminated, in registry order (checked by the
  * conformance test against the tables) */
 static const char* const names[NREG + 1] = {"pd_ia", "observer_pd", "mpc", "pid", "pid_current",
-                                            NULL};
+                                            "preview_lqr", NULL};
 
 int mg_controller_type_count(void) { return NREG; }
 

@@ -112,6 +112,25 @@ static int deriv(const mgMagnetUnit* m, double t, const mgMagnetKin* kin, const 
   return 0;
 }
 
+/* small-signal model of module c about S0, i_nom (eqs 23-24 linearised):
+ * L di/dt = u - R i - psi_s dh/dt with psi_s = -mu0 A_m N_n (N I)_0 / (2 S0^2),
+ * F_i = 2 F0 N_n / (N I)_0, F_s = -2 F0 / S0 */
+static int coil_model(const mgMagnetUnit* m, int coil, mgCoilModel* out) {
+  if (coil < 0 || coil >= m->ncoil) return -1;
+  double mu0 = m->param[P_MU0], am = m->param[P_AM], nn = m->param[P_NN], s0 = m->S0;
+  double mmf = mmf_nominal(m);
+  out->i0 = m->i_nom;
+  out->u0 = m->u_nom;
+  out->R = m->param[P_RC];
+  out->L = mu0 * am * nn * nn / (2 * s0);
+  out->psi_s = -mu0 * am * nn * mmf / (2 * s0 * s0);
+  out->Ge = 0;
+  out->F0 = m->F0;
+  out->F_i = 2 * m->F0 * nn / mmf;
+  out->F_s = -2 * m->F0 / s0;
+  return 0;
+}
+
 static const mgMagnetChannel channels_list[] = {
     {"trim_current", "A", "normal-conducting trim-coil current of the first module (seed 001 eq. 24)"},
     {"sc_current", "A", "superconducting coil current (constant, a parameter)"}};
@@ -144,4 +163,5 @@ const mgMagnetType mg_magnet_sc_hybrid = {
     .nchannel = NCH,
     .channel = channels_list,
     .channels = channels,
+    .coil_model = coil_model,
 };

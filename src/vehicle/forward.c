@@ -175,6 +175,8 @@ static void control_input(const mgModel* m, mgData* d, int u, double t, const do
   in->ncoil = mu->ncoil;
   in->current = cur;
   in->disc = m->mag_ndisc[u] ? &d->disc[m->mag_disc0[u]] : NULL;
+  in->npreview = m->mag_nprev[u];
+  in->preview = m->mag_nprev[u] ? &d->preview[m->mag_prev0[u]] : NULL;
   if (mu->ncoil && mu->type->current) mu->type->current(mu, x + m->mag_z[u], cur);
 }
 
@@ -389,6 +391,11 @@ int mg_forward_sample(const mgModel* m, mgData* d, double t, const double* x) {
   for (int u = 0; u < m->z.nmag; u++) {
     if (!m->mag_ndisc[u] || !m->mag_enabled[u]) continue;
     const mgControllerUnit* mc = &m->mag_ctrl[u];
+    /* the guideway ahead of the unit's points (seed 001 Part II: preview) */
+    int np = m->mag_nprev[u];
+    for (int i = 0; np && i < m->mag_unit[u].npoint; i++)
+      mg_guideway_preview(m, d, m->mag_pt0[u] + i, np, m->sample_period,
+                          &d->preview[m->mag_prev0[u] + i * np]);
     mgControlInput in;
     control_input(m, d, u, t, x, &in);
     int r = mc->type->sample(mc, &m->mag_unit[u], &in, x + m->mag_zc[u], &d->disc[m->mag_disc0[u]]);

@@ -81,6 +81,13 @@ void mg_guideway_vehicles(const mgModel* m, mgData* d, double t, const double* x
 void mg_guideway_inputs(const mgModel* m, mgData* d, const double* u, const double* Y,
                         const double* V, const double* A, int with_acc);
 
+/* The guideway preview of magnet point p (sampled controllers): out[k],
+ * k < n, the mean acceleration along the point's axis of its rails'
+ * irregularities over [t + k dt, t + (k + 1) dt] at the vehicle's speed
+ * (rigid track; structure deflections are not previewed). Needs d->pt_s,
+ * d->veh_v. */
+void mg_guideway_preview(const mgModel* m, const mgData* d, int p, int n, double dt, double* out);
+
 /* Structure load vector f (nsd) from the magnet forces d->fa, d->fl. */
 int mg_guideway_loads(const mgModel* m, mgData* d, double* f);
 

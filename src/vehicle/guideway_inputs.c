@@ -236,3 +236,20 @@ void mg_guideway_accel(const mgModel* m, mgData* d, const double* Y, const doubl
   mgu_band_symv(sys.n, sys.kd, sys.ldab, sys.K, -1.0, Y, 1.0, a);
   mgu_band_cholsolve(sys.n, sys.kd, sys.ldab, m->st_mchol, NULL, a);
 }
+
+void mg_guideway_preview(const mgModel* m, const mgData* d, int p, int n, double dt, double* out) {
+  int mu = m->pt_mag[p], l = m->mag_line[mu], vi = m->pt_vehicle[p];
+  const double* axis = &m->mag_axis[3 * mu];
+  double dir = m->veh_dir[vi], V = d->veh_v[vi], sp = d->pt_s[p];
+  /* rates of the rails in vehicle axes at chainage s: (w_y', w_z') =
+   * (r_g' V, dir r_l' V) (as mg_guideway_inputs) */
+  double rl[3], rg[3], prev = 0;
+  for (int k = 0; k <= n; k++) {
+    double s = sp + dir * V * k * dt;
+    irr_at(m, l, m->pt_lev[p], s, rl);
+    irr_at(m, l, m->pt_gui[p], s, rg);
+    double rate = axis[1] * rg[1] * V + axis[2] * dir * rl[1] * V;
+    if (k > 0) out[k - 1] = (rate - prev) / dt; /* mean acceleration over the period */
+    prev = rate;
+  }
+}

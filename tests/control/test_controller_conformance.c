@@ -56,6 +56,15 @@ static const testcase cases[] = {
      2,
      {{"a", 0.0283}, {"b", 1.17}, {"w1", 0.061}, {"h", 0.097}, {"N", 310}, {"mu_r", 1870},
       {"R", 0.93}, {"kp", 2.17e4}, {"kd", 310}, {"ki", 1.9e3}, {"K_I", 47}, {"Umax", 900}}},
+    /* the seed-001 module of models/sc/vehicle.yaml */
+    {"preview_lqr",
+     "sc_hybrid",
+     0.040,
+     20092.0,
+     2,
+     {{"Am", 0.0789}, {"nm", 2}, {"Nsc", 250}, {"Nn", 100}, {"Isc", 99.86}, {"Rc", 0.5},
+      {"q_gap", 1.7e6}, {"q_acc", 0.021}, {"q_int", 3.1e3}, {"r_volt", 1.3e-4}, {"preview", 0.012},
+      {"period", 1e-3}}},
 };
 #define NCASE ((int)(sizeof(cases) / sizeof(cases[0])))
 
@@ -63,7 +72,7 @@ static const char* const common_keys[] = {
     "name",    "model",  "body",   "point",  "points",        "point_names", "axis",
     "lateral", "cant",   "S0",     "F0",     "length",        "lateral_shift", "line",
     "enabled", "accel",  "sensor", "repeat", "rail",          "compensate_curve",
-    "compensate_gravity", "controller", "type", NULL};
+    "compensate_gravity", "controller", "type", "gap", NULL};
 
 static void check_table(const mgControllerType* c, const mgMagnetType* mt) {
   char w[256];
@@ -119,7 +128,7 @@ static double drive(const TSpec* s, const mgMagnetKin* kin, const double* z, dou
   double cur[TU_MAXC], u[TU_MAXC];
   static double disc[8192];
   if (mu.type->current) mu.type->current(&mu, z, cur);
-  mgControlInput in = {0, mu.npoint, kin, mu.ncoil, cur, NULL};
+  mgControlInput in = {0, mu.npoint, kin, mu.ncoil, cur, NULL, 0, NULL};
   const double* zc = z + tu_nzm(&mu);
   if (mc.type->period && mc.type->period(&mc) > 0) {
     int nd = mc.type->ndisc ? mc.type->ndisc(&mc, &mu) : 0;

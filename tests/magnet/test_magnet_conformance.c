@@ -166,7 +166,7 @@ static const char* const common_keys[] = {
     "name",    "model", "body",   "point",  "points", "point_names",   "axis",
     "lateral", "cant",  "S0",     "F0",     "length", "lateral_shift", "line",
     "enabled", "accel", "sensor", "repeat", "rail",   "compensate_curve",
-    "compensate_gravity", "controller", NULL};
+    "compensate_gravity", "controller", "gap", NULL};
 
 static void check_params(const mgMagnetType* t) {
   char w[256];

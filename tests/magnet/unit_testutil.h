@@ -175,7 +175,7 @@ static inline int tu_deriv(const TSpec* s, double t, const mgMagnetKin* kin, con
   int nm = tu_nzm(&mu);
   double cur[TU_MAXC], u[TU_MAXC], rate[TU_MAXC];
   if (mu.ncoil && mu.type->current) mu.type->current(&mu, z, cur);
-  mgControlInput in = {t, mu.npoint, kin, mu.ncoil, cur, NULL};
+  mgControlInput in = {t, mu.npoint, kin, mu.ncoil, cur, NULL, 0, NULL};
   const double* zc = z + nm;
   int r = 0;
   double* re = mc.type && mc.type->has_rate_estimate ? rate : NULL;
@@ -211,7 +211,7 @@ static inline void tu_channels(const TSpec* s, double t, const mgMagnetKin* kin,
   int nm = tu_nzm(&mu);
   double cur[TU_MAXC];
   if (mu.ncoil && mu.type->current) mu.type->current(&mu, z, cur);
-  mgControlInput in = {t, mu.npoint, kin, mu.ncoil, cur, NULL};
+  mgControlInput in = {t, mu.npoint, kin, mu.ncoil, cur, NULL, 0, NULL};
   if (mu.type->nchannel && mu.type->channels) mu.type->channels(&mu, t, kin, z, out);
   if (mc.type && mc.type->channels) mc.type->channels(&mc, &mu, &in, z + nm, out + mu.type->nchannel);
 }
