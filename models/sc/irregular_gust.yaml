@@ -32,4 +32,4 @@ scenario:
   duration: 3.0
   rate: 1000
   x0: 50
-  output: ["car.*", "mod1_1.*", "mod12_2.*", "mod6_1.*"]
+  output: ["car.*", "mod*.gap", "mod*.force", "mod1_1.*"]
