@@ -7,6 +7,7 @@
 #include <time.h>
 
 #include "maglev/maglev.h"
+#include "maglev/stats.h"
 
 void mgpy_sizes(const mgModel* m, mgpySizes* z) {
   memset(z, 0, sizeof(*z));
@@ -100,6 +101,51 @@ int mgpy_linearize(const mgModel* m, int method, double* A, double* x, mgpyEq* e
   return st;
 }
 
+struct mgpySS {
+  mgStateSpace* ss;
+  mgData* d;
+};
+
+void mgpy_ss_free(mgpySS* s) {
+  if (!s) return;
+  mg_ss_free(s->ss);
+  mg_data_free(s->d);
+  free(s);
+}
+
+mgpySS* mgpy_ss_create(const mgModel* m, const double* x, int nin, const char* const* in, int nout,
+                       const char* const* out, char* msg, size_t msgsz) {
+  mgpySS* s = calloc(1, sizeof(*s));
+  if (s) s->d = mg_data_create(m);
+  if (!s || !s->d) {
+    snprintf(msg, msgsz, "out of memory");
+    mgpy_ss_free(s);
+    return NULL;
+  }
+  memcpy(s->d->x, x, (size_t)m->z.nx * sizeof(double));
+  if (mg_ss_build(m, s->d, nin, in, nout, out, &s->ss, msg, msgsz) != MG_OK) {
+    mgpy_ss_free(s);
+    return NULL;
+  }
+  return s;
+}
+
+void mgpy_ss_sizes(const mgpySS* s, int* nu, int* ny) {
+  *nu = s->ss->nu;
+  *ny = s->ss->ny;
+}
+
+void mgpy_ss_copy(const mgpySS* s, double* B, double* C, double* D) {
+  const mgStateSpace* ss = s->ss;
+  memcpy(B, ss->B, (size_t)ss->nx * ss->nu * sizeof(double));
+  memcpy(C, ss->C, (size_t)ss->ny * ss->nx * sizeof(double));
+  memcpy(D, ss->D, (size_t)ss->ny * ss->nu * sizeof(double));
+}
+
+const char* mgpy_ss_input(const mgpySS* s, int j) { return s->ss->in[j].name; }
+const char* mgpy_ss_input_unit(const mgpySS* s, int j) { return s->ss->in[j].unit; }
+const char* mgpy_ss_output(const mgpySS* s, int i) { return s->ss->m->chan[s->ss->out[i]].name; }
+
 int mgpy_modes(int n, const double* A, int sort, mgpyMode* modes, int* nmodes, double* wr,
                double* wi, double* vr) {
   size_t nw = mg_modes_work_size(n), ne = mg_eig_work_size(n);
@@ -149,6 +195,8 @@ struct mgpyRun {
   int oom;
   char* outdir;
   unsigned formats;
+  mgComfortRun* comfort; /* the comfort points' meters (NULL: none) */
+  char* comfort_json;    /* `"comfort": {...}` of the last run, "" */
 };
 
 void mgpy_run_free(mgpyRun* r) {
@@ -157,6 +205,8 @@ void mgpy_run_free(mgpyRun* r) {
   free(r->sel);
   free(r->buf);
   free(r->outdir);
+  mg_comfort_run_free(r->comfort);
+  free(r->comfort_json);
   free(r);
 }
 
@@ -186,6 +236,7 @@ mgpyRun* mgpy_run_create(const mgModel* m, int nsel, const int* sel, const char*
 typedef struct {
   mgpyRun* run;
   mgRecorder* rec;
+  double t_rec; /* s, first recorded time (scenario settle_time) */
 } SampleCtx;
 
 /* one output sample: the selected channels into the buffer (grown rarely:
@@ -193,6 +244,7 @@ typedef struct {
 static int sample(const mgModel* m, const mgData* d, void* ctx) {
   SampleCtx* c = ctx;
   mgpyRun* r = c->run;
+  if (d->t < c->t_rec - 1e-9) return 0; /* settle phase: not recorded */
   if (r->rows == r->cap) {
     long cap = r->cap ? 2 * r->cap : 1024;
     double* b = realloc(r->buf, (size_t)cap * (size_t)(r->n + 1) * sizeof(double));
@@ -207,6 +259,7 @@ static int sample(const mgModel* m, const mgData* d, void* ctx) {
   row[0] = d->t;
   for (int i = 0; i < r->n; i++) row[i + 1] = mg_channel_value(m, d, r->sel[i]);
   r->rows++;
+  if (r->comfort) mg_comfort_run_sample(m, d, r->comfort);
   return c->rec ? mg_recorder_sample(m, d, c->rec) : 0;
 }
 
@@ -240,8 +293,17 @@ int mgpy_run(mgpyRun* r, double duration, double rate, mgpyStats* out, int* io_e
     r->buf = b;
     r->cap = want;
   }
-  SampleCtx c = {r, NULL};
+  SampleCtx c = {r, NULL, opt.t0};
+  opt.t0 -= mg_sim_settle_time(m, opt.rate);
   char err[1024];
+  /* the comfort points' meters at this run's rate */
+  mg_comfort_run_free(r->comfort);
+  r->comfort = NULL;
+  free(r->comfort_json);
+  r->comfort_json = NULL;
+  if (m->z.ncomfort > 0 &&
+      mg_comfort_run_create(m, opt.rate, want, &r->comfort, msg, msgsz) != MG_OK)
+    return MG_ERR_INPUT;
   if (r->outdir) {
     c.rec = mg_recorder_open_format(m, r->outdir, r->formats, err, sizeof(err));
     if (!c.rec) {
@@ -252,7 +314,9 @@ int mgpy_run(mgpyRun* r, double duration, double rate, mgpyStats* out, int* io_e
   }
   mgSimStats st;
   memset(&st, 0, sizeof(st));
-  int status = mg_simulate(m, r->d, &opt, sample, &c, &st, msg, msgsz);
+  /* scenario start: equilibrium (docs/model-format.md) */
+  int status = m->opt.start_equilibrium ? mg_start_equilibrium(m, r->d, opt.t0, msg, msgsz) : MG_OK;
+  if (status == MG_OK) status = mg_simulate(m, r->d, &opt, sample, &c, &st, msg, msgsz);
   if (r->oom) snprintf(msg, msgsz, "out of memory recording the samples");
   out->steps = st.steps;
   out->rhs_evals = st.rhs_evals;
@@ -272,9 +336,23 @@ int mgpy_run(mgpyRun* r, double duration, double rate, mgpyStats* out, int* io_e
   out->cpl_nonconv = st.cpl_nonconv;
   out->ring_resets = st.ring_resets;
   out->wall = now() - w0;
+  if (r->comfort && mg_comfort_run_evaluate(r->comfort, err, sizeof(err)) == MG_OK) {
+    size_t cap = 4096 + (size_t)m->z.ncomfort * 2048;
+    r->comfort_json = malloc(cap);
+    if (r->comfort_json && mg_comfort_run_json(r->comfort, r->comfort_json, cap) < 0)
+      r->comfort_json[0] = 0;
+  }
   if (c.rec) {
     char tim[8192];
-    if (mg_timings_json(m, opt.t1, tim, sizeof(tim)) > 0) mg_recorder_set_extra(c.rec, tim);
+    size_t lc = r->comfort_json ? strlen(r->comfort_json) : 0;
+    char* extra = malloc(lc + sizeof(tim) + 8);
+    int nt = mg_timings_json(m, opt.t1, tim, sizeof(tim));
+    if (extra) {
+      snprintf(extra, lc + sizeof(tim) + 8, "%s%s%s", lc ? r->comfort_json : "",
+               lc && nt > 0 ? ",\n  " : "", nt > 0 ? tim : "");
+      if (extra[0]) mg_recorder_set_extra(c.rec, extra);
+      free(extra);
+    }
     if (mg_recorder_close(c.rec, r->d, status, msg, &st, out->wall, err, sizeof(err))) {
       *io_error = 1;
       snprintf(msg, msgsz, "%s", err);
@@ -284,6 +362,7 @@ int mgpy_run(mgpyRun* r, double duration, double rate, mgpyStats* out, int* io_e
 }
 
 long mgpy_run_rows(const mgpyRun* r) { return r->rows; }
+const char* mgpy_run_comfort_json(const mgpyRun* r) { return r->comfort_json ? r->comfort_json : ""; }
 const double* mgpy_run_data(const mgpyRun* r) { return r->buf; }
 
 int mgpy_run_warnings(const mgpyRun* r, mgpyWarning* w, int maxw) {
@@ -303,4 +382,18 @@ int mgpy_run_warnings(const mgpyRun* r, mgpyWarning* w, int maxw) {
     n++;
   }
   return n;
+}
+
+int mgpy_sample_stats(const double* x, int n, double confidence, int npct, const double* pct,
+                      double* work, mgpySampleStats* s, double* q, char* err, size_t errsz) {
+  mgSampleStats t;
+  int rc = mgu_sample_stats(x, n, confidence, npct, pct, work, &t, q, err, errsz);
+  s->n = t.n;
+  s->mean = t.mean;
+  s->std = t.std;
+  s->mean_lo = t.mean_lo;
+  s->mean_hi = t.mean_hi;
+  s->min = t.min;
+  s->max = t.max;
+  return rc;
 }

@@ -95,6 +95,22 @@ int mgpy_linearize(const mgModel* m, int method, double* A, double* x, mgpyEq* e
 int mgpy_modes(int n, const double* A, int sort, mgpyMode* modes, int* nmodes, double* wr,
                double* wi, double* vr);
 
+/* The state space x' = A x + B u, y = C x + D u about the state x (nx, the
+ * equilibrium of mgpy_linearize) with the inputs and outputs matching the
+ * glob patterns (statespace.h, docs/linear-analysis.md). NULL with msg. */
+typedef struct mgpySS mgpySS;
+mgpySS* mgpy_ss_create(const mgModel* m, const double* x, int nin, const char* const* in, int nout,
+                       const char* const* out, char* msg, size_t msgsz);
+/* Numbers of inputs and outputs. */
+void mgpy_ss_sizes(const mgpySS* s, int* nu, int* ny);
+/* B (nx x nu), C (ny x nx), D (ny x nu), column-major, into caller arrays. */
+void mgpy_ss_copy(const mgpySS* s, double* B, double* C, double* D);
+/* Name and unit of input j, name of output i (its channel). */
+const char* mgpy_ss_input(const mgpySS* s, int j);
+const char* mgpy_ss_input_unit(const mgpySS* s, int j);
+const char* mgpy_ss_output(const mgpySS* s, int i);
+void mgpy_ss_free(mgpySS* s);
+
 /* ---- simulation */
 typedef struct mgpyStats {
   long steps, rhs_evals, jac_evals, lin_setups, err_fails, nonlin_iters, nonlin_fails, roots;
@@ -134,9 +150,29 @@ int mgpy_run(mgpyRun* r, double duration, double rate, mgpyStats* st, int* io_er
 long mgpy_run_rows(const mgpyRun* r);
 const double* mgpy_run_data(const mgpyRun* r);
 
+/* The comfort indices of the last run: `"comfort": {...}` (comfort_run.h),
+ * "" when the model has no comfort points. */
+const char* mgpy_run_comfort_json(const mgpyRun* r);
+
 /* The counted warnings of the run (up to maxw); returns their number. */
 int mgpy_run_warnings(const mgpyRun* r, mgpyWarning* w, int maxw);
 
 void mgpy_run_free(mgpyRun* r);
+
+/* ---- statistics over realisations (include/maglev/stats.h) */
+typedef struct mgpySampleStats {
+  int n;                   /* finite values used */
+  double mean, std;        /* std: divisor n - 1 */
+  double mean_lo, mean_hi; /* Student-t interval of the mean */
+  double min, max;
+} mgpySampleStats;
+
+/* mgu_sample_stats over x (n), npct percentiles pct (0..100) into q; work (n). */
+int mgpy_sample_stats(const double* x, int n, double confidence, int npct, const double* pct,
+                      double* work, mgpySampleStats* s, double* q, char* err, size_t errsz);
+
+/* mgu_wilson_interval: p = k/n and its Wilson score interval. */
+int mgu_wilson_interval(long k, long n, double confidence, double* p, double* lo, double* hi,
+                        char* err, size_t errsz);
 
 #endif

@@ -134,6 +134,9 @@ enum { MG_PROP_E_CONV = 0, MG_PROP_E_DRAWN, MG_PROP_E_RECOVERED, MG_PROP_E_LOSS,
   X(double, prop_out, MG_PROP_NOUT * z.nprop, "(nprop x MG_PROP_NOUT)")                      \
   X(double, res_out, 2 * z.nres, "(nres x 2) N drag force, W dissipated power")              \
   X(double, lon_xs, z.nlonx, "the longitudinal states at the last outputs")                  \
+  /* inputs of the linear analysis (statespace.h), zero in runs */                           \
+  X(double, ext_f, 6 * z.nbody, "(nbody x 6) N, N m: force and moment at each CG, vehicle axes") \
+  X(double, gap_ref, z.nmagpt, "m, gap reference offset seen by the controllers")             \
   /* outputs (mg_forward_outputs) */                                                         \
   X(double, body_u, 6 * z.nbody, "(nbody x 6) body displacements")                           \
   X(double, body_v, 6 * z.nbody, "(nbody x 6) body velocities")                              \
@@ -150,6 +153,9 @@ typedef struct mgData {
   /* where the last evaluation failed (-1: not applicable) */
   int bad_state;          /* state with a non-finite derivative */
   int bad_point;          /* magnet point whose model or gap failed */
+  int inputs_on;          /* 1: ext_f / gap_ref may be nonzero (linear analysis) */
+  int static_guideway;    /* 1: guideway rates and accelerations at the magnet points are
+                             taken as 0 (the static equilibrium on the track, mg_start_equilibrium) */
   mgWarningStat warning[MG_NWARN];
   void* buffer;           /* the one buffer all array fields point into */
   int nmag_work;          /* entries of mag_work (nmag) */

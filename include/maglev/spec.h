@@ -104,10 +104,13 @@ typedef struct mgSpecMagnet {
   int compensate_curve;   /* 1: v^2 kappa removed from the lateral acceleration feedback (seed 004 Fig. 29.45) */
   int compensate_gravity; /* 1: the gravity component of the sensor's roll removed (seed 004 Fig. 29.45) */
   double param[MG_MAGNET_PARAM_MAX]; /* model parameters, order of type->param */
+  int table_n[MG_MAGNET_TABLE_MAX];  /* rows of each table parameter, order of type->table (0: not given) */
+  double* table[MG_MAGNET_TABLE_MAX]; /* (table_n x type->table[t].ncol) row-major, owned; NULL: not given */
   const struct mgControllerType* ctrl; /* its controller (control.h), NULL: none */
   double ctrl_param[MG_CTRL_PARAM_MAX]; /* controller parameters, order of ctrl->param */
   mgSrcLoc loc;
   mgSrcLoc param_loc[MG_MAGNET_PARAM_MAX];
+  mgSrcLoc table_loc[MG_MAGNET_TABLE_MAX];
   mgSrcLoc ctrl_loc;                    /* the controller key, or the magnet */
   mgSrcLoc ctrl_param_loc[MG_CTRL_PARAM_MAX];
 } mgSpecMagnet;
@@ -153,6 +156,16 @@ typedef struct mgSpecDisturbance {
   double* tab_g;          /* (ntab) factor */
   mgSrcLoc loc;
 } mgSpecDisturbance;
+
+/* A comfort point: a named point fixed to a body whose accelerations are
+ * output channels (NAME.ax, .ay, .az) and whose ride-comfort indices
+ * (comfort.h) are evaluated per run (docs/comfort.md, "Comfort points"). */
+typedef struct mgSpecComfort {
+  char name[MG_NAME_MAX];
+  int body;
+  double point[3];        /* m, the point in the body frame from its CG */
+  mgSrcLoc loc;
+} mgSpecComfort;
 
 /* zero, constant, profile: prescribed chainage (seed 004 §29.8.5); free: the
  * chainage and the speed are states driven by forces (longitudinal.h) */
@@ -210,12 +223,17 @@ typedef struct mgSpecTrack {
 
 /* CVODE BDF / Adams, or the fixed-step classical Runge-Kutta stepper (ARKODE
  * ERKStep, step solver.dt; monolithic coupling or rigid guideway) */
+/* bdf, adams: CVODE; rk4, rk2, rk3: fixed-step explicit Runge-Kutta
+ * (stepper_erk.c); erk: adaptive ARKODE ERKStep; exp: exponential Runge-Kutta */
 typedef enum mgtMethod {
   MG_METHOD_BDF = 0,   /* CVODE, backward differentiation formulas */
   MG_METHOD_ADAMS = 1, /* CVODE, Adams-Moulton */
   MG_METHOD_RK4 = 2,   /* ARKODE, classical RK4 at the fixed step dt */
   MG_METHOD_ERK = 3,   /* ARKODE, adaptive explicit Runge-Kutta (erk_order) */
-  MG_METHOD_AUTO = 4   /* chosen from the model (docs/model-format.md, solver) */
+  MG_METHOD_AUTO = 4,  /* chosen from the model (docs/model-format.md, solver) */
+  MG_METHOD_EXP = 5,   /* exponential Runge-Kutta: exact linear structure block, step doubling */
+  MG_METHOD_RK2 = 6,   /* fixed-step explicit Runge-Kutta, order 2 (Heun) at dt */
+  MG_METHOD_RK3 = 7    /* fixed-step explicit Runge-Kutta, order 3 at dt */
 } mgtMethod;
 typedef enum mgtCoupling { MG_COUPLING_MONOLITHIC = 0, MG_COUPLING_PARTITIONED = 1 } mgtCoupling;
 typedef enum mgtVehicleIntegrator { MG_VEHINT_CVODE = 0, MG_VEHINT_PIM = 1 } mgtVehicleIntegrator;
@@ -248,10 +266,16 @@ typedef struct mgSpecScenario {
   double gravity;         /* m/s^2 */
   double stop_kinetic;    /* J; > 0: stop when kinetic energy falls below it */
   double stop_min_time;   /* s, earliest time of the kinetic-energy stop */
+  int stop_on_touchdown;  /* 1: a contact point touching down ends the run */
   int nchannel;           /* output channel patterns (glob); 0 = all */
   char** channel;         /* (nchannel) */
   mgSrcLoc* channel_loc;  /* (nchannel) where each pattern is written */
   unsigned format;        /* output file formats (MG_FORMAT_* of recorder.h), 0: CSV */
+  double comfort_settle;  /* s, initial time not evaluated by the comfort indices (0) */
+  double comfort_window;  /* s, moving window of the unweighted peak and r.m.s. (1) */
+  int start_equilibrium;  /* 1: start every vehicle in its static equilibrium on the track
+                             under it at t0 (irregularities, guideway deflection) */
+  double settle_time;     /* s, run from t0 - settle_time (vehicles that far behind), record from t0 (0) */
   mgSrcLoc loc;
 } mgSpecScenario;
 
@@ -322,6 +346,8 @@ typedef struct mgSpec {
   mgSpecMagnet* mag;
   int ncontact;
   mgSpecContact* contact;
+  int ncomfort;
+  mgSpecComfort* comfort; /* (ncomfort) comfort points */
   int ngroup;             /* top-level include instances (cars) */
   char (*group_name)[MG_NAME_MAX]; /* (ngroup) their prefixes without the final '.' */
   int nvehicle;

@@ -19,6 +19,7 @@
 #include <string.h>
 
 #include "guideway/structure_impl.h"
+#include "maglev/limits.h"
 #include "maglev/status.h"
 
 static const char* const dof_names[6] = {"ux", "uy", "uz", "rx", "ry", "rz"};
@@ -135,7 +136,14 @@ static int fe_locate(const mgStructure* st, int line, double x, mgStructLoc* loc
   return 0;
 }
 
-/* fe_point3 on located coefficients (vectors may be NULL) */
+/* the element DOFs a line's vertical (uz, rx, ry) and lateral (uy, rx, rz)
+ * shape functions touch (fe_coeffs leaves the others exactly zero) */
+static const int KZ[6] = {2, 3, 4, 8, 9, 10};
+static const int KY[6] = {1, 3, 5, 7, 9, 11};
+
+/* fe_point3 on located coefficients (vectors may be NULL): the sums of
+ * fe_point without their zero terms, in the same order (so the same values
+ * bit for bit for finite DOF values) */
 static void fe_point3_at(const mgStructure* st, const mgStructLoc* loc, const double* const Y[3],
                          double z[3][3], double y[3][3]) {
   const double(*cz)[12] = (const double(*)[12])loc->c;
@@ -149,7 +157,7 @@ static void fe_point3_at(const mgStructure* st, const mgStructLoc* loc, const do
     fe_gather(st, loc->cell, Y[v], u);
     for (int d = 0; d < 3; d++) {
       double zz = 0.0, yy = 0.0;
-      for (int k = 0; k < 12; k++) zz += cz[d][k] * u[k], yy += cy[d][k] * u[k];
+      for (int q = 0; q < 6; q++) zz += cz[d][KZ[q]] * u[KZ[q]], yy += cy[d][KY[q]] * u[KY[q]];
       z[v][d] = zz;
       y[v][d] = yy;
     }
@@ -377,9 +385,18 @@ static int compile_fe(const mgStructSpec* spec, mgStructure* st, char* err, size
   for (int i = 0; i < nbp; i++)
     if (m == 0 || bp[i] - bp[m - 1] > tolx) bp[m++] = bp[i];
   nbp = m;
-  int nnode = 1;
-  for (int i = 0; i + 1 < nbp; i++)
-    nnode += (int)ceil((bp[i + 1] - bp[i]) / spec->element_length - 1e-9);
+  /* the node count in floating point against its limit before any cast
+   * (an element length of 1e-300 m would give 1e302 elements) */
+  double nnode_d = 1;
+  for (int i = 0; i + 1 < nbp; i++) nnode_d += ceil((bp[i + 1] - bp[i]) / spec->element_length - 1e-9);
+  if (!(nnode_d <= (double)MG_LIMIT_FE_NODES)) {
+    snprintf(err, errsz,
+             "element_length: %g m on %g m of girder gives %.4g nodes, exceeding the limit of %ld "
+             "(MG_LIMIT_FE_NODES)",
+             spec->element_length, L, nnode_d, MG_LIMIT_FE_NODES);
+    return MG_ERR_INPUT;
+  }
+  int nnode = (int)nnode_d;
   FE(st)->nnode = nnode;
   FE(st)->node_x = malloc((size_t)nnode * sizeof(double));
   FE(st)->eq = malloc(6 * (size_t)nnode * sizeof(int));

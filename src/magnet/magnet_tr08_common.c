@@ -38,6 +38,13 @@ const mgMagnetParam mg_tr08_type_param[TR_NP] = {
     {"newton_tol", "", 1e-10, MG_PARAM_POSITIVE, "network flux-balance tolerance (relative)"},
 };
 
+const mgMagnetTableParam mg_tr08_type_table[TT_N] = {
+    {"bh", 2, "A/m, T",
+     "B-H curve of the magnet iron, rows [H, B] from [0, 0], both strictly increasing "
+     "(absent: the kernel's 1010-type steel, tr08_params.c; mu_r > 0: linear iron)"},
+    {"bh_stator", 2, "A/m, T", "B-H curve of the stator packs (absent: that of the magnet iron)"},
+};
+
 const mgMagnetChannel mg_tr08_channel_list[MG_TR08_NCHANNEL] = {
     {"I1", "A", "current of coil group 1"},
     {"I2", "A", "current of coil group 2 (0 if the magnet has fewer groups)"},
@@ -47,10 +54,33 @@ const mgMagnetChannel mg_tr08_channel_list[MG_TR08_NCHANNEL] = {
     {"F3", "N", "magnet force of coil group 3 (0 if the magnet has fewer groups)"},
 };
 
-void mg_tr08_unit_params(const mgMagnetUnit* u, int fine, int bow, mgTr08MagnetParams* p) {
+/* table t of u as a B-H curve with its columns in cols (0, -1: too long) */
+static int bh_table(const mgMagnetUnit* u, int t, mgTr08BHCols* cols, mgTr08BH* out) {
+  const mgMagnetTable* tb = &u->table[t];
+  if (tb->n > TR_BH_MAX) return -1;
+  for (int i = 0; i < tb->n; i++) {
+    cols->H[t][i] = tb->v[2 * i];
+    cols->B[t][i] = tb->v[2 * i + 1];
+  }
+  out->n = tb->n;
+  out->H = cols->H[t];
+  out->B = cols->B[t];
+  out->mu_r = 0;
+  return 0;
+}
+
+int mg_tr08_unit_params(const mgMagnetUnit* u, int fine, int bow, mgTr08MagnetParams* p,
+                        mgTr08BHCols* cols) {
   (void)fine;
   const double* v = u->param;
   mg_tr08_magnet_defaults(p, bow);
+  /* model-file B-H curves: bh for the magnet iron and, unless bh_stator is
+   * given, the stator (the default pairing of tr08_params.c) */
+  if (u->table[TT_BH].n > 0) {
+    if (bh_table(u, TT_BH, cols, &p->iron)) return -1;
+    p->stator = p->iron;
+  }
+  if (u->table[TT_BH_STATOR].n > 0 && bh_table(u, TT_BH_STATOR, cols, &p->stator)) return -1;
   p->turns = v[TR_TURNS];
   p->R_pole = v[TR_RPOLE];
   p->T_eddy = v[TR_TEDDY];
@@ -74,6 +104,7 @@ void mg_tr08_unit_params(const mgMagnetUnit* u, int fine, int bow, mgTr08MagnetP
   }
   p->band_solver = v[TR_BUILTIN] != 0 ? MG_TR08_BUILTIN : MG_TR08_LAPACK;
   p->newton_tol = v[TR_NEWTON];
+  return 0;
 }
 
 /* layout from the point count: 0 ok (bow, nf, ng set), -1 otherwise */
@@ -106,31 +137,51 @@ int mg_tr08_compile(mgMagnetUnit* u, int fine, int* bad, char* msg, size_t n) {
     return -1;
   }
   mgTr08MagnetParams p;
-  mg_tr08_unit_params(u, fine, bow, &p);
+  mgTr08BHCols cols;
+  for (int t = 0; t < TT_N; t++)
+    if (u->table[t].n > TR_BH_MAX) {
+      *bad = TR_NP + t;
+      snprintf(msg, n, "at most %d rows, got %d", TR_BH_MAX, u->table[t].n);
+      return -1;
+    }
+  mg_tr08_unit_params(u, fine, bow, &p, &cols);
   mgTr08Coarse* c = NULL;
   char err[256];
   int st = mg_tr08_coarse_create(&p, &c, err, sizeof err);
   if (st != MG_OK) {
+    /* a rejected B-H table points at its key (the kernel names the curve:
+     * "iron: B-H: ..." or "stator: B-H: ..."; the stator's is bh's unless
+     * bh_stator is given) */
+    int tb = -1;
+    if (strstr(err, "iron: ") && u->table[TT_BH].n > 0) tb = TT_BH;
+    if (strstr(err, "stator: "))
+      tb = u->table[TT_BH_STATOR].n > 0 ? TT_BH_STATOR : u->table[TT_BH].n > 0 ? TT_BH : -1;
+    if (tb >= 0) *bad = TR_NP + tb;
     snprintf(msg, n, "%s", err);
     return -1;
   }
-  /* I0: the current that gives F0 per equivalent full pole at S0 */
-  double I0 = 0, neq = mg_tr08_group_poles(&p, 0);
-  st = mg_tr08_coarse_current(c, 0, u->F0 * neq / u->param[TR_SIDES], u->S0, &I0);
-  mg_tr08_coarse_free(c);
-  if (st != MG_OK) {
-    snprintf(msg, n, "no current gives F0 = %g N per pole at S0 = %g m (%s)", u->F0, u->S0,
-             mg_strerror(st));
-    return -1;
+  /* I0 per group: the current that gives the group its share, F0 per
+   * equivalent full pole, at S0 (the groups of a bow magnet differ in their
+   * edge fringing, so equal currents would load them unequally by ~1 %) */
+  for (int g = 0; g < ng; g++) {
+    double I0 = 0, neq = mg_tr08_group_poles(&p, g);
+    st = mg_tr08_coarse_current(c, g, u->F0 * neq / u->param[TR_SIDES], u->S0, &I0);
+    if (st != MG_OK) {
+      mg_tr08_coarse_free(c);
+      snprintf(msg, n, "group %d: no current gives F0 = %g N per pole at S0 = %g m (%s)", g + 1,
+               u->F0, u->S0, mg_strerror(st));
+      return -1;
+    }
+    u->cst[TC_I0 + g] = I0;
   }
+  mg_tr08_coarse_free(c);
   u->cst[TC_FINE] = fine;
   u->cst[TC_BOW] = bow;
   u->cst[TC_NF] = nf;
   u->cst[TC_NG] = ng;
-  u->cst[TC_I0] = I0;
   u->ncoil = ng;
-  u->i_nom = I0;
-  u->u_nom = mg_tr08_group_resistance(&p, 0) * I0;
+  u->i_nom = u->cst[TC_I0];
+  u->u_nom = mg_tr08_group_resistance(&p, 0) * u->i_nom;
   return 0;
 }
 
@@ -152,7 +203,11 @@ int mg_tr08_work_create(const mgMagnetUnit* u, void** work) {
   w->npt = u->npoint;
   w->sides = u->param[TR_SIDES];
   mgTr08MagnetParams p;
-  mg_tr08_unit_params(u, w->fine, (int)u->cst[TC_BOW], &p);
+  mgTr08BHCols cols;
+  if (mg_tr08_unit_params(u, w->fine, (int)u->cst[TC_BOW], &p, &cols)) {
+    mg_tr08_work_free(w);
+    return MG_ERR_INPUT;
+  }
   char err[256];
   int st = w->fine ? mg_tr08_fine_create(&p, &w->kf, err, sizeof err)
                    : mg_tr08_coarse_create(&p, &w->kc, err, sizeof err);
@@ -193,7 +248,7 @@ const char* mg_tr08_state_name(const mgMagnetUnit* u, int k) {
 }
 
 void mg_tr08_init(const mgMagnetUnit* u, double* z) {
-  for (int g = 0; g < (int)u->cst[TC_NG]; g++) z[g] = u->cst[TC_I0];
+  for (int g = 0; g < (int)u->cst[TC_NG]; g++) z[g] = u->cst[TC_I0 + g];
 }
 
 void mg_tr08_current(const mgMagnetUnit* u, const double* z, double* cur) {
@@ -257,7 +312,7 @@ static int nominal_solve(const mgMagnetUnit* u, mgTr08Work** out, int g, double 
   double Im[TR_MAXG];
   memset(kin, 0, sizeof kin);
   for (int k = 0; k < u->npoint; k++) kin[k].gap = u->S0 + (k < w->nf && w->group[k] == g ? ds : 0);
-  for (int h = 0; h < w->ng; h++) Im[h] = u->cst[TC_I0];
+  for (int h = 0; h < w->ng; h++) Im[h] = u->cst[TC_I0 + h];
   st = mg_tr08_solve(w, Im, kin);
   if (st) {
     mg_tr08_work_free(w);
@@ -297,7 +352,7 @@ int mg_tr08_coil_model(const mgMagnetUnit* u, int coil, mgCoilModel* out) {
   if (!st) st = nominal_solve(u, &wp, coil, h);
   if (!st) st = nominal_solve(u, &wm, coil, -h);
   if (!st) {
-    out->i0 = u->cst[TC_I0];
+    out->i0 = u->cst[TC_I0 + coil];
     out->R = w->R[coil];
     out->u0 = out->R * out->i0;
     out->L = w->L[coil + coil * ng];

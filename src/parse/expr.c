@@ -23,6 +23,7 @@
 #include <string.h>
 
 #include "maglev/status.h"
+#include "parse/strmap.h"
 #include "parse/ynode.h"
 
 #ifndef M_PI
@@ -59,12 +60,14 @@ struct mgExpr {
 /* ---- parameter table */
 
 int mg_param_find(const mgParamTable* t, const char* name) {
-  for (int i = t->n - 1; i >= 0; i--)
+  if (t->map) return mg_strmap_get(t->map, name);
+  for (int i = t->n - 1; i >= 0; i--) /* a table filled by hand (no map) */
     if (strcmp(t->name[i], name) == 0) return i;
   return -1;
 }
 
 int mg_param_push(mgParamTable* t, const char* name, double value) {
+  if (!t->map && !(t->map = calloc(1, sizeof(*t->map)))) return -1;
   if (t->n == t->cap) {
     int cap = t->cap ? 2 * t->cap : 32;
     char** nn = realloc(t->name, (size_t)cap * sizeof(char*));
@@ -73,14 +76,23 @@ int mg_param_push(mgParamTable* t, const char* name, double value) {
     double* nv = realloc(t->value, (size_t)cap * sizeof(double));
     if (!nv) return -1;
     t->value = nv;
+    int* np = realloc(t->prev, (size_t)cap * sizeof(int));
+    if (!np) return -1;
+    t->prev = np;
     t->cap = cap;
   }
   size_t len = strlen(name) + 1;
   char* d = malloc(len);
   if (!d) return -1;
   memcpy(d, name, len);
+  int prev = mg_strmap_get(t->map, name);
+  if (mg_strmap_put(t->map, name, t->n)) {
+    free(d);
+    return -1;
+  }
   t->name[t->n] = d;
   t->value[t->n] = value;
+  t->prev[t->n] = prev;
   t->n++;
   return 0;
 }
@@ -93,13 +105,23 @@ int mg_param_set(mgParamTable* t, const char* name, double value) {
 }
 
 void mg_param_pop(mgParamTable* t, int count) {
-  while (count-- > 0 && t->n > 0) free(t->name[--t->n]);
+  while (count-- > 0 && t->n > 0) {
+    int i = --t->n;
+    if (t->prev[i] >= 0)
+      mg_strmap_put(t->map, t->name[i], t->prev[i]); /* the key exists: no allocation */
+    else
+      mg_strmap_del(t->map, t->name[i]);
+    free(t->name[i]);
+  }
 }
 
 void mg_param_free(mgParamTable* t) {
   for (int i = 0; i < t->n; i++) free(t->name[i]);
   free(t->name);
   free(t->value);
+  free(t->prev);
+  if (t->map) mg_strmap_free(t->map);
+  free(t->map);
   memset(t, 0, sizeof(*t));
 }
 
@@ -403,13 +425,23 @@ static int run(mgExpr* x, const char* text, const mgParamTable* t, double* out, 
   return 0;
 }
 
+/* an expression as quoted in messages: as written, or its start and length
+ * when it is long (a message keeps its reason however long the input) */
+static const char* shown(const char* text, char* buf, size_t n) {
+  size_t len = strlen(text);
+  if (len <= 200) return text;
+  snprintf(buf, n, "%.60s... (%zu characters)", text, len);
+  return buf;
+}
+
 int mg_expr_eval(mgExpr* x, const char* text, const mgParamTable* t, double* out, char* msg,
                  size_t msgsz) {
+  char sb[128];
   x->nused = 0;
   x->used_oom = 0;
   if (parse_number(text, out) == 0) {
     if (!isfinite(*out)) {
-      snprintf(msg, msgsz, "value '%s' is not finite", text);
+      snprintf(msg, msgsz, "value '%s' is not finite", shown(text, sb, sizeof(sb)));
       return -1;
     }
     return 0;
@@ -425,22 +457,22 @@ int mg_expr_eval(mgExpr* x, const char* text, const mgParamTable* t, double* out
     int unit = end && end != text && (*end == ' ' || *end == '\t');
     while (unit && (*end == ' ' || *end == '\t')) end++;
     unit = unit && isalpha((unsigned char)*end);
-    snprintf(msg, msgsz, "cannot parse expression '%s': %s%s", text, why,
+    snprintf(msg, msgsz, "cannot parse expression '%s': %s%s", shown(text, sb, sizeof(sb)), why,
              unit ? " (units are not written: every value is a number in SI units, "
                     "docs/model-format.md \"Values\")"
                   : "");
     return -1;
   }
   if (rc > 0) {
-    snprintf(msg, msgsz, "undefined parameter '%s' in '%s'", x->undef[bad], text);
+    snprintf(msg, msgsz, "undefined parameter '%s' in '%s'", x->undef[bad], shown(text, sb, sizeof(sb)));
     return -1;
   }
   if (x->mod_zero) {
-    snprintf(msg, msgsz, "mod by zero in '%s'", text);
+    snprintf(msg, msgsz, "mod by zero in '%s'", shown(text, sb, sizeof(sb)));
     return -1;
   }
   if (!isfinite(v)) {
-    snprintf(msg, msgsz, "expression '%s' is not finite (%g)", text, v);
+    snprintf(msg, msgsz, "expression '%s' is not finite (%g)", shown(text, sb, sizeof(sb)), v);
     return -1;
   }
   *out = v;

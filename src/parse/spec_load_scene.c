@@ -103,7 +103,11 @@ int mg_load_speed(mgLoad* L, mgYNode* node, mgSpecVehicle* veh) {
 
 static const char* const scenario_keys[] = {"duration",      "rate",   "gravity",
                                             "speed",         "x0",     "stop_kinetic_energy",
-                                            "stop_min_time", "output", "format", NULL};
+                                            "stop_min_time", "output", "format", "comfort",
+                                            "start",         "settle_time", "stop_on_touchdown",
+                                            NULL};
+static const char* const comfort_opt_keys[] = {"settle", "window", NULL};
+static const char* const start_names[] = {"nominal", "equilibrium", NULL};
 
 int mg_load_scenario(mgLoad* L, mgYNode* node, mgSpecVehicle* defveh) {
   mgSpecScenario* sc = &L->spec->scenario;
@@ -118,7 +122,8 @@ int mg_load_scenario(mgLoad* L, mgYNode* node, mgSpecVehicle* defveh) {
       mg_load_num(L, node, "gravity", g, 0, "scenario", &sc->gravity) ||
       mg_load_num(L, node, "stop_kinetic_energy", 0, MG_LD_NONNEG, "scenario", &sc->stop_kinetic) ||
       mg_load_num(L, node, "stop_min_time", 0, MG_LD_NONNEG, "scenario", &sc->stop_min_time) ||
-      mg_load_num(L, node, "x0", 0, 0, "scenario", &defveh->x0))
+      mg_load_num(L, node, "x0", 0, 0, "scenario", &defveh->x0) ||
+      mg_load_bool(L, node, "stop_on_touchdown", 0, &sc->stop_on_touchdown))
     return -1;
   if (mg_ymap_find(node, "gravity") < 0) { /* the default follows the parameter g */
     mgBindDest d = {MG_BR_SPEC, MG_BK_PLAIN, 0, (int)offsetof(mgSpec, scenario.gravity), -1, -1,
@@ -127,6 +132,18 @@ int mg_load_scenario(mgLoad* L, mgYNode* node, mgSpecVehicle* defveh) {
   }
   mgYNode* sp = mg_ymap_get(node, "speed");
   if (sp && mg_load_speed(L, sp, defveh)) return -1;
+  /* comfort: {settle, window} of the comfort-point indices */
+  mgYNode* co = mg_ymap_get(node, "comfort");
+  sc->comfort_settle = 0;
+  sc->comfort_window = 1;
+  if (co && (mg_load_want_map(L, co, "comfort") ||
+             mg_load_keys(L, co, comfort_opt_keys, "scenario.comfort") ||
+             mg_load_num(L, co, "settle", 0, MG_LD_NONNEG, "scenario.comfort", &sc->comfort_settle) ||
+             mg_load_num(L, co, "window", 1, MG_LD_POSITIVE, "scenario.comfort", &sc->comfort_window)))
+    return -1;
+  if (mg_load_enum(L, node, "start", start_names, 0, &sc->start_equilibrium) ||
+      mg_load_num(L, node, "settle_time", 0, MG_LD_NONNEG, "scenario", &sc->settle_time))
+    return -1;
   mgYNode* out = mg_ymap_get(node, "output");
   if (out) {
     int n = out->kind == MG_YSCALAR ? 1 : out->kind == MG_YSEQ ? out->n : -1;
@@ -197,11 +214,11 @@ int mg_load_vehicle(mgLoad* L, mgYNode* m, int index) {
   mg_load_context(ctx, sizeof(ctx), "vehicle", name, index);
   if (mg_load_keys(L, m, vehicle_keys, ctx)) return -1;
   if (!nn) return mg_yerr(m, "name", L->err, MG_LOAD_ERRSZ, "required key missing in %s", ctx);
-  for (int i = 0; i < s->nvehicle; i++)
-    if (strcmp(s->vehicle[i].name, name) == 0)
-      return mg_yerr(nn, "name", L->err, MG_LOAD_ERRSZ, "duplicate vehicle name '%s'", name);
+  if (mg_load_name_find(L, MG_LN_VEHICLE, name) >= 0)
+    return mg_yerr(nn, "name", L->err, MG_LOAD_ERRSZ, "duplicate vehicle name '%s'", name);
   mgSpecVehicle* v = mg_load_grow((void**)&s->vehicle, &L->cap_vehicle, s->nvehicle, sizeof(*v));
   if (!v) return mg_yerr(m, "name", L->err, MG_LOAD_ERRSZ, "out of memory");
+  if (mg_load_name_add(L, MG_LN_VEHICLE, name, s->nvehicle, nn)) return -1;
   s->nvehicle++;
   memcpy(v->name, name, sizeof(name));
   v->loc = mg_load_loc(L, m);
@@ -236,7 +253,7 @@ static const char* const solver_keys[] = {"method",     "linear_solver", "rtol",
                                           "dt",         "coupling_tol",  "coupling_maxit",
                                           "relaxation", "omega",         "on_noconverge",
                                           "erk_order",  NULL};
-static const char* const methods[] = {"bdf", "adams", "rk4", "erk", "auto", NULL};
+static const char* const methods[] = {"bdf", "adams", "rk4", "erk", "auto", "exp", "rk2", "rk3", NULL};
 static const char* const linsols[] = {"dense", "band", NULL};
 static const char* const couplings[] = {"monolithic", "partitioned", NULL};
 static const char* const vehints[] = {"cvode", "pim", NULL};

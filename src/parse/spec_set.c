@@ -372,7 +372,7 @@ static int edit(mgSpec* s, const char* name, const int* t, int nt, const char* t
   unsigned char* tg = calloc((size_t)B->np + 1, 1);
   int* order = malloc(((size_t)B->np + 1) * sizeof(int));
   mgParamRec* saved = malloc((size_t)nt * sizeof(mgParamRec));
-  Tab tb = {{0, 0, NULL, NULL}, 0}, msc = {{0, 0, NULL, NULL}, 0};
+  Tab tb = {{0, 0, NULL, NULL, NULL, NULL}, 0}, msc = {{0, 0, NULL, NULL, NULL, NULL}, 0};
   int rc = MG_ERR_INPUT, ok = 0, have_main = 0, nuse0 = B->nu;
   if (!pd || !bd || !tg || !order || !saved) {
     snprintf(err, errsz, "%s: out of memory", name);
@@ -581,8 +581,9 @@ static int targets(mgSpec* s, const char* name, int** t, int* nt, char* err, siz
     return MG_ERR_INPUT;
   }
   if (s->nbody != B->nbody || s->nconn != B->nconn || s->nmag != B->nmag ||
-      s->ncontact != B->ncontact || s->nvehicle != B->nvehicle || s->track.nline != B->nline ||
-      s->nprop != B->nprop || s->nres != B->nres || s->ndist != B->ndist) {
+      s->ncontact != B->ncontact || s->ncomfort != B->ncomfort || s->nvehicle != B->nvehicle ||
+      s->track.nline != B->nline || s->nprop != B->nprop || s->nres != B->nres ||
+      s->ndist != B->ndist) {
     snprintf(err, errsz, "%s: the spec's element arrays changed since it was loaded", name);
     return MG_ERR_INPUT;
   }

@@ -34,6 +34,7 @@ double mg_channel_value(const mgModel* m, const mgData* d, int k) {
     case MG_CH_PROP: return d->prop_out[c->index];
     case MG_CH_RES: return d->res_out[c->index];
     case MG_CH_LON_STATE: return d->lon_xs[c->index];
+    case MG_CH_COMFORT_A: return mg_comfort_point_accel(m, d, c->index / 3, c->index % 3);
     case MG_CH_ST_OUT: {
       double o[6];
       if (!d->st_valid || mg_struct_output_eval(m->st, c->index / 6, d->st_Y, d->st_V, d->st_A, o))

@@ -136,6 +136,35 @@ double mg_track_frame_channel(const mgModel* m, const mgData* d, int body, int k
   }
 }
 
+double mg_comfort_point_accel(const mgModel* m, const mgData* d, int k, int axis) {
+  int b = m->cft_body[k];
+  const double* r = &m->cft_point[3 * k];
+  const double* a = &d->body_a[6 * b];
+  const double* al = &d->body_a[6 * b + 3];
+  /* rigid body, small rotations: a_P = a_cg + alpha x r (the centripetal
+   * omega x (omega x r) is second order) */
+  double ap[3] = {a[0] + al[1] * r[2] - al[2] * r[1], a[1] + al[2] * r[0] - al[0] * r[2],
+                  a[2] + al[0] * r[1] - al[1] * r[0]};
+  if (m->body_exact[b]) {
+    /* exact rotations (seed 001 eqs 1-2): a_cg + T (omega' x r + omega x (omega x r)),
+     * body_u: the angles, body_v: the body-axis rates */
+    const double *ang = &d->body_u[6 * b + 3], *w = &d->body_v[6 * b + 3];
+    double T[9], wr[3], e[3];
+    mg_rpy_matrix(ang[0], ang[1], ang[2], T);
+    wr[0] = w[1] * r[2] - w[2] * r[1];
+    wr[1] = w[2] * r[0] - w[0] * r[2];
+    wr[2] = w[0] * r[1] - w[1] * r[0];
+    e[0] = al[1] * r[2] - al[2] * r[1] + w[1] * wr[2] - w[2] * wr[1];
+    e[1] = al[2] * r[0] - al[0] * r[2] + w[2] * wr[0] - w[0] * wr[2];
+    e[2] = al[0] * r[1] - al[1] * r[0] + w[0] * wr[1] - w[1] * wr[0];
+    for (int i = 0; i < 3; i++)
+      ap[i] = a[i] + T[3 * i] * e[0] + T[3 * i + 1] * e[1] + T[3 * i + 2] * e[2];
+  }
+  if (m->geom && axis == 1) return ap[1] - a[1] + mg_track_frame_channel(m, d, b, MG_TF_AY_UNCOMP);
+  if (m->geom && axis == 2) return ap[2] - a[2] + mg_track_frame_channel(m, d, b, MG_TF_AZ_UNCOMP);
+  return axis >= 0 && axis < 3 ? ap[axis] : 0;
+}
+
 double mg_track_frame_accel(const mgModel* m, const mgData* d, int p, const double* x, double acc) {
   if (!m->geom) return acc;
   int u = m->pt_mag[p];

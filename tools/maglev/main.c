@@ -1,4 +1,5 @@
 /* maglev: command-line interface. */
+#include <signal.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -19,6 +20,7 @@ static const Command commands[] = {
     {"psd", "Welch PSD of an irregularity CSV or of a recorded channel, with a plot", cmd_psd},
     {"sweep", "parameter study: parallel runs over value lists; sweep.csv", cmd_sweep},
     {"channels", "list a model's output channels with unit and meaning", cmd_channels},
+    {"modes", "natural modes of the guideway structure (frequencies, damping, shapes)", cmd_modes},
     {"plot", "plot recorded channels of one or more runs (PNG, SVG, PDF)", cmd_plot},
 };
 #define NCMD ((int)(sizeof(commands) / sizeof(commands[0])))
@@ -40,6 +42,9 @@ static void usage(FILE* f) {
 void openblas_set_num_threads(int num_threads);
 
 int main(int argc, char** argv) {
+  /* a file size limit (ulimit -f) makes writes fail (EFBIG) instead of
+   * killing the process, so that outputs are cleaned up and reported */
+  signal(SIGXFSZ, SIG_IGN);
   const char* bt = getenv("MAGLEV_BLAS_THREADS");
   openblas_set_num_threads(bt ? atoi(bt) : 1);
   if (argc < 2 || strcmp(argv[1], "--help") == 0 || strcmp(argv[1], "-h") == 0) {
