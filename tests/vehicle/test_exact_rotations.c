@@ -137,15 +137,16 @@ static void test_gap_vector(void) {
 
 /* trace of the full state at the output samples */
 typedef struct {
-  int n, cap, nx;
-  double* x;
+  int n, cap, nx, ch[3];
+  double *x, *a; /* (cap x nx) states, (cap x 3) channels ch (ch[0] < 0: none) */
 } Trace;
 
 static int record(const mgModel* m, const mgData* d, void* ctx) {
   Trace* tr = ctx;
-  (void)m;
   if (tr->n == tr->cap) return 1;
   memcpy(&tr->x[(size_t)tr->n * tr->nx], d->x, (size_t)tr->nx * sizeof(double));
+  for (int k = 0; k < 3 && tr->ch[0] >= 0; k++)
+    tr->a[3 * tr->n + k] = mg_channel_value(m, d, tr->ch[k]);
   tr->n++;
   return 0;
 }
@@ -158,6 +159,10 @@ static int run(const mgModel* m, Trace* tr) {
   tr->cap = (int)((o.t1 - o.t0) * o.rate) + 10;
   tr->n = 0;
   tr->x = malloc((size_t)tr->cap * tr->nx * sizeof(double));
+  tr->a = malloc((size_t)tr->cap * 3 * sizeof(double));
+  tr->ch[0] = mg_channel_find(m, "tip.ax");
+  tr->ch[1] = mg_channel_find(m, "tip.ay");
+  tr->ch[2] = mg_channel_find(m, "tip.az");
   mgSimStats st;
   char msg[512];
   int r = mg_simulate(m, d, &o, record, tr, &st, msg, sizeof(msg));
@@ -198,6 +203,28 @@ static void test_spin(void) {
   /* rtol 1e-10 over ~ 2 s: 1e-7 allows the global error of the integrator */
   check_abs("max relative energy drift (rtol 1e-10)", dE, 0, 1e-7);
   check_abs("max relative angular momentum drift (rtol 1e-10)", dL, 0, 1e-7);
+  /* comfort point: its acceleration channels against the central second
+   * differences of T r (h = 1 ms: truncation ~ (omega h)^2 / 12 ~ 1e-6,
+   * integrator noise ~ rtol |r| / h^2 ~ 1e-4 of |a|) */
+  const double r[3] = {1.37, -0.52, 0.81};
+  double ea = 0, amax = 0, h = 1e-3;
+  check_true("comfort point channels tip.ax/ay/az exist", tr.ch[0] >= 0 && tr.ch[2] >= 0);
+  for (int k = 1; tr.ch[0] >= 0 && k + 1 < tr.n; k++) {
+    double p[3][3];
+    for (int j = -1; j <= 1; j++) {
+      const double* x = &tr.x[(size_t)(k + j) * tr.nx];
+      double T[3][3];
+      rpy(x[0], x[1], x[2], T);
+      for (int i = 0; i < 3; i++) p[j + 1][i] = T[i][0] * r[0] + T[i][1] * r[1] + T[i][2] * r[2];
+    }
+    for (int i = 0; i < 3; i++) {
+      double afd = (p[2][i] - 2 * p[1][i] + p[0][i]) / (h * h);
+      ea = fmax(ea, fabs(tr.a[3 * k + i] - afd));
+      amax = fmax(amax, fabs(afd));
+    }
+  }
+  check_abs("comfort point on the spinning body: max |a - FD(T r)| / max |a|", ea / amax, 0, 1e-3);
+  free(tr.a);
   free(tr.x);
   mg_model_free(m);
 }
@@ -236,6 +263,8 @@ static void compare(const char* amp, double* dgap, double* dforce) {
   free(xd);
   free(ts.x);
   free(te.x);
+  free(ts.a);
+  free(te.a);
   mg_data_free(ds);
   mg_data_free(de);
   mg_model_free(ms);
