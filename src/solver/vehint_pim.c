@@ -74,6 +74,14 @@ int mg_pimveh_check(const mgModel* m, char* msg, size_t msgsz) {
       return MG_ERR_INPUT;
     }
   }
+  for (int b = 0; b < m->z.nbody; b++)
+    if (m->body_exact[b]) {
+      snprintf(msg, msgsz,
+               "solver.vehicle_integrator: pim needs a linear vehicle; body '%s' has exact "
+               "rotations (use cvode)",
+               m->body_name[b]);
+      return MG_ERR_INPUT;
+    }
   for (int c = 0; c < m->z.ncontact; c++)
     if (m->contact_enabled[c]) {
       snprintf(msg, msgsz,
