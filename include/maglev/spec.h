@@ -29,6 +29,12 @@ typedef struct mgSrcLoc {
 /* Degrees of freedom of a rigid body relative to the track-following frame. */
 typedef enum mgtDof { MG_DOF_X = 0, MG_DOF_Y, MG_DOF_Z, MG_DOF_ROLL, MG_DOF_PITCH, MG_DOF_YAW } mgtDof;
 
+/* Rotation kinematics of a root body: small angles (linear point maps, the
+ * rotational velocities are the angle rates) or exact (seed 001 eqs 2,
+ * 14-19: roll-pitch-yaw matrix, Euler's equations with the gyroscopic terms;
+ * the rotational velocity states are the body-axis rates omega_x, y, z). */
+typedef enum mgtRotations { MG_ROT_SMALL = 0, MG_ROT_EXACT = 1 } mgtRotations;
+
 typedef struct mgSpecBody {
   char name[MG_NAME_MAX];
   double mass;            /* kg */
@@ -36,7 +42,8 @@ typedef struct mgSpecBody {
   double pos[3];          /* m, CG in the vehicle frame at the nominal state */
   unsigned char free[6];  /* 1 = DOF free: x y z roll pitch yaw */
   double q0[6];           /* m, rad: initial offset from the nominal state */
-  double v0[6];           /* m/s, rad/s: initial velocity */
+  double v0[6];           /* m/s, rad/s: initial velocity (exact: body rates) */
+  int rotations;          /* mgtRotations */
   int vehicle;            /* index into mgSpec.vehicle */
   int group;              /* top-level include instance (a car of a train), -1: main file */
   mgSrcLoc loc;
@@ -60,6 +67,13 @@ typedef struct mgSpecConnection {
   mgSrcLoc loc;
 } mgSpecConnection;
 
+/* How a magnet's gap is measured: axis: the projection of the relative
+ * displacement on the nominal axis, the force along the axis; vector: seed
+ * 001 eqs (1), (7), (8): the length of the lateral-vertical part of the
+ * vector from the magnet point to the displaced rail point (S0 along the
+ * axis at the nominal state), the force along that vector. */
+typedef enum mgtGapModel { MG_GAP_AXIS = 0, MG_GAP_VECTOR = 1 } mgtGapModel;
+
 typedef enum mgtRail { MG_RAIL_AUTO = 0, MG_RAIL_LEFT = 1, MG_RAIL_RIGHT = 2 } mgtRail;
 
 /* A magnet unit: one magnet model instance acting at one or more force points
@@ -82,6 +96,7 @@ typedef struct mgSpecMagnet {
   double cant;            /* rad, cant angle about the vehicle x axis (already applied to axis/lateral) */
   int line;               /* guideway line index */
   int rail;    /* mgtRail: which rail's irregularity the magnet sees */
+  int gap_model;          /* mgtGapModel */
   int accel;              /* mgtAccelModel for acceleration feedback */
   double sensor_mass;     /* kg, accelerometer proof mass */
   double sensor_freq;     /* Hz, accelerometer natural frequency */
@@ -116,6 +131,31 @@ typedef struct mgSpecContact {
   int enabled;
   mgSrcLoc loc;
 } mgSpecContact;
+
+/* Time shapes of a disturbance load (seed 001 §2.1.3: cross-wind gusts). */
+typedef enum mgtDistShape {
+  MG_DIST_COSINE = 0, /* (1 - cos(2 pi (t - t0)/T))/2 for t0 <= t <= t0 + T, else 0 */
+  MG_DIST_STEP = 1,   /* 0 before t0, then a linear rise over T (T = 0: a jump) to 1 */
+  MG_DIST_TABLE = 2   /* a table g(t), linear between its points, held outside */
+} mgtDistShape;
+
+/* An external load on a body's CG (seed 001 eqs 12, 16: the cross-wind side
+ * force F_w and yaw moment M_w): force(t) = g(t) force, moment(t) = g(t)
+ * moment, g the shape. The force is in vehicle axes; the moment acts on the
+ * rotational coordinates (carbody axes of an exact body, as eq. 16). */
+typedef struct mgSpecDisturbance {
+  char name[MG_NAME_MAX];
+  int body;               /* body index */
+  int shape;              /* mgtDistShape */
+  double t0;              /* s, start */
+  double T;               /* s, gust length (cosine) or rise time (step) */
+  double force[3];        /* N, peak force (vehicle axes) */
+  double moment[3];       /* N m, peak moment (roll, pitch, yaw) */
+  int ntab;               /* table points (MG_DIST_TABLE) */
+  double* tab_t;          /* (ntab) s, increasing */
+  double* tab_g;          /* (ntab) factor */
+  mgSrcLoc loc;
+} mgSpecDisturbance;
 
 /* A comfort point: a named point fixed to a body whose accelerations are
  * output channels (NAME.ax, .ay, .az) and whose ride-comfort indices
@@ -316,6 +356,8 @@ typedef struct mgSpec {
   mgSpecPropulsion* prop; /* propulsion units (free vehicles) */
   int nres;
   mgSpecResistance* res;  /* running resistances (free vehicles) */
+  int ndist;
+  mgSpecDisturbance* dist; /* disturbance loads (cross-wind gusts) */
   mgSpecControlCentre ccc; /* the control centre (nseg = nstop = 0: none) */
   mgSpecTrack track;
   mgSpecScenario scenario;

@@ -64,6 +64,7 @@ enum {
   MG_BR_DESC,   /* index: description (mgBindDesc) */
   MG_BR_PROP,   /* index: propulsion element, off: byte offset in it */
   MG_BR_RES,    /* index: resistance element */
+  MG_BR_DIST,   /* index: disturbance element, off: byte offset in it */
   MG_BR_COMFORT /* index: comfort point, off: byte offset in the element */
 };
 
@@ -150,7 +151,7 @@ typedef struct mgSpecBind {
   int npool, cappool;
   /* element counts at the end of loading (a spec whose arrays were
    * resized by the program has void bindings) */
-  int nbody, nconn, nmag, ncontact, ncomfort, nvehicle, nline, nprop, nres;
+  int nbody, nconn, nmag, ncontact, ncomfort, nvehicle, nline, nprop, nres, ndist;
   mgExpr* ex; /* evaluator of mg_spec_set (created on first use, not copied) */
 } mgSpecBind;
 
