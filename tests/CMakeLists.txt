@@ -69,6 +69,8 @@ if(MAGLEV_PYTHON_FOUND)
   else()
     message(WARNING "pytest not found for ${MAGLEV_PYTHON_EXECUTABLE} (python3-pytest): no Python tests")
   endif()
+endif()
+
 # Long studies (label `long`, registered with -DMAGLEV_LONG_TESTS=ON, run by
 # `ctest -L long`): the full forms of tests whose short forms run above.
 if(MAGLEV_LONG_TESTS)

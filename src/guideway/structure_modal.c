@@ -198,55 +198,6 @@ static void modal_load_uniform(const mgStructure* st, int line, double x1, doubl
   }
 }
 
-/* located points: span index, then per mode j = 1..n the shape values
- * sin(j pi xi), cos(j pi xi) and k_j = j pi/L at c[3 (j - 1) + 0..2] (the
- * same numbers modal_point and modal_load_point compute, so that the
- * located kernels give the same bits) */
-static int modal_locate(const mgStructure* st, int line, double x, mgStructLoc* loc) {
-  (void)line;
-  int k = span_of(st, x), n = MD(st)->span_nm[k];
-  if (3 * n > MG_STRUCT_LOC_MAX) return -1;
-  double L = MD(st)->span_L[k], xi = (x - MD(st)->span_x0[k]) / L;
-  for (int j = 1; j <= n; j++) {
-    loc->c[3 * (j - 1)] = sin(j * M_PI * xi);
-    loc->c[3 * (j - 1) + 1] = cos(j * M_PI * xi);
-    loc->c[3 * (j - 1) + 2] = j * M_PI / L;
-  }
-  loc->cell = k;
-  return 0;
-}
-
-/* modal_point of up to three DOF vectors at a located point (NULL: zeros) */
-static void modal_point3_at(const mgStructure* st, const mgStructLoc* loc,
-                            const double* const Y[3], double z[3][3], double y[3][3]) {
-  int k = loc->cell, n = MD(st)->span_nm[k];
-  for (int v = 0; v < 3; v++) {
-    y[v][0] = y[v][1] = y[v][2] = 0.0;
-    if (!Y[v]) {
-      z[v][0] = z[v][1] = z[v][2] = 0.0;
-      continue;
-    }
-    const double* b = Y[v] + MD(st)->span_off[k];
-    double w = 0, w1 = 0, w2 = 0;
-    for (int j = 1; j <= n; j++) {
-      const double* c = &loc->c[3 * (j - 1)];
-      double sn = c[0], cs = c[1], kj = c[2];
-      w += b[j - 1] * sn;
-      w1 += b[j - 1] * kj * cs;
-      w2 -= b[j - 1] * kj * kj * sn;
-    }
-    z[v][0] = w, z[v][1] = w1, z[v][2] = w2;
-  }
-}
-
-static void modal_load_point_at(const mgStructure* st, const mgStructLoc* loc, double Fz,
-                                double Fy, double* f) {
-  (void)Fy;
-  int k = loc->cell;
-  double* q = f + MD(st)->span_off[k];
-  for (int j = 1; j <= MD(st)->span_nm[k]; j++) q[j - 1] += Fz * loc->c[3 * (j - 1)];
-}
-
 static void modal_free(void* impl) {
   mgModalData* d = impl;
   if (!d) return;
