@@ -19,10 +19,11 @@
 #                  (maglev sweep --merge; e.g. after changing a --limit)
 # Every run lasts until the last magnet of its trains has left the bridge:
 # t_end = t_lead + (280 + (ncar - 1) pitch + 2 x_front)/v + 0.3 s, an
-# expression of the varied v and ncar (--set t_end=...), output 100 Hz; the
-# metrics read the samples from t = t_lead = 1 s on (the first magnets at the
-# bridge end; before, the start transient of the nominal initial state on an
-# irregular rail, docs/cme-validation.md "Problems found", 6).
+# expression of the varied v and ncar (--set t_end=...), output 100 Hz. The
+# scenario starts in the static equilibrium on the irregular rail after an
+# unrecorded 1 s settle_time (t_lead = 0: the first magnets at the bridge end
+# at t = 0, no start transient in the records), so the metrics read every
+# sample.
 set -eu
 here="$(cd "$(dirname "$0")/.." && pwd)"
 bin="${1:-$here/build/maglev}"
@@ -44,7 +45,7 @@ gap="left.car1.ems1_1_1.1.gap"
 # shellcheck disable=SC2086
 ${MPIRUN:-} "$bin" sweep "$here/models/cme/double_line_3car_irregular.yaml" \
   --vary v="$vlist" --vary ncar="$cars" --seeds "$seeds" \
-  --set "t_end=t_lead + (280 + (ncar - 1)*pitch + 2*x_front)/v + 0.3" --rate 100 --metric-from 1 \
+  --set "t_end=t_lead + (280 + (ncar - 1)*pitch + 2*x_front)/v + 0.3" --rate 100 \
   --metric bridge.P3.z:min --metric bridge.P3.az:absmax --metric bridge.P3.y:absmax \
   --metric left.car1.cabin.az:rms --metric left.car1.cabin.ay:rms \
   --metric left.car1.cabin.az:absmax --metric left.car1.cabin.ay:absmax --metric "$gap:min" \
