@@ -8,7 +8,8 @@
 #    turned 180 deg about z, so y_track = -y_vehicle for it: "opposite in track
 #    axes" <=> left.car1.cabin.y == right.car1.cabin.y (own frames), checked
 #    to 1e-9 of the peak (the CSV has 10 significant digits: ~3e-10 of the peak).
-#  - P3 lateral (double) < 1 % of the single-line P3 lateral
+#  - P3 lateral (double) < 1 % of the single-line P3 lateral; at the deck (P3D,
+#    Fig. 8(b)) single = the audit's static twist x 2 m (50 um) +-10 %, double ~ 0
 #  - min P3 vertical double / single = 2 +- 0.5 %
 #  - timings (summary.json "timings", from the prescribed motion): one car,
 #    S = 0: t_meet 5.286 s, t_out 10.572 s; three cars: car 2 of the left
@@ -83,6 +84,15 @@ ok(py > 1e-7 and dy <= 1e-9 * py,
 # P3 lateral double vs single
 ys, yd = amax(s1["bridge.P3.y"]), amax(d1["bridge.P3.y"])
 ok(ys > 0 and yd < 0.01 * ys, "P3 lateral: double %.3g m vs single %.3g m (< 1 %%)" % (yd, ys))
+# the same at the deck (P3D: centre line at rail level, 2 m above the axis; Fig. 8(b)):
+# single line = the static twist x 2 m of the audit's own FE (50 um, its
+# bridge_fe.py; shared/reports/cme-physics-audit.md) +-10 % (dynamic factor
+# 1.01 and the guidance forces); double line: the twists cancel (< 1e-6 of single)
+ls, ld = amax(s1["bridge.P3D.y"]), amax(d1["bridge.P3D.y"])
+ok(abs(ls / 50e-6 - 1) <= 0.10, "deck P3D lateral, single line: %.4g um (audit static twist x 2 m: 50 um +-10 %%)" % (ls * 1e6))
+ok(ld < 1e-6 * ls, "deck P3D lateral, double line %.3g m vs single %.3g m (< 1e-6)" % (ld, ls))
+ok(abs(min(s1["bridge.P3D.z"]) - p3s) <= 1e-9 * abs(p3s),
+   "deck P3D vertical = axis P3 vertical: %.6g vs %.6g mm (1e-9)" % (min(s1["bridge.P3D.z"]) * 1e3, p3s * 1e3))
 p3d = min(d1["bridge.P3.z"])
 ratio = p3d / p3s
 ok(abs(ratio - 2) <= 0.01, "min P3.z double/single = %.5f (%.4f / %.4f mm; ref 2 +- 0.5 %%)" % (ratio, p3d * 1e3, p3s * 1e3))
