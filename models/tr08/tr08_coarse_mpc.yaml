@@ -66,6 +66,7 @@ scenario:
   duration: t_end
   rate: rate
   speed: {v: v}
+  comfort: {settle: 2}   # s: the ride-comfort indices skip the rigid lead-in (docs/tr08-validation.md §5: t >= 2 s)
   x0: 0
   output: ["gw.*", "cb*", "ch0.*", "ch5.*", "ch8.*", "mg0.*", "mg11.*", "mg15.*"]
 
