@@ -7,7 +7,10 @@
 # uninterrupted sweep. --merge writes the tables of a killed sweep without
 # running anything (the missing runs not_run). A resume with nothing left runs nothing; a resume with
 # another definition is refused (exit 2); without --resume the directory
-# starts over.
+# starts over. A worker process killed on its own (SIGKILL, as the OOM killer
+# does) leaves a `crashed` row and the sweep goes on (exit 4); --merge keeps
+# that row, --resume computes that run again (and only it) to the bytes of
+# the uninterrupted sweep.
 set -u
 bin="$1"; src="$2"; work="$3"
 rm -rf "$work"; mkdir -p "$work"
@@ -43,6 +46,24 @@ rc=$?
 nr=$(grep -c ",not_run," "$work/cut/sweep.csv")
 [ $rc -eq 4 ] && [ "$nr" -eq $((24 - ndone)) ] && [ "$(cat "$work"/cut/rows/timing*.csv | wc -l)" -eq "$ndone" ] &&
   pass "--merge: exit 4, $nr rows not_run, nothing run" || failm "--merge: exit $rc, $nr rows not_run"
+grep -q "24 runs, [0-9]* failed, $nr not run," "$work/merge.log" && pass "--merge: '$(tail -1 "$work/merge.log" | cut -d, -f1-3)'" ||
+  failm "--merge summary line: $(tail -1 "$work/merge.log")"
+python3 - "$work/cut" <<'PY' || fail=1
+import csv, os, sys
+d = sys.argv[1]
+rows = list(csv.DictReader(open(os.path.join(d, "sweep.csv"))))
+bad = 0
+for name in ("sweep_stats.csv", "sweep_exceed.csv"):
+    for s in csv.DictReader(open(os.path.join(d, name))):
+        p = int(s["point"]); mine = rows[p * 12:(p + 1) * 12]
+        want = (sum(r["status"] == "ok" for r in mine), sum(r["status"] not in ("ok", "not_run") for r in mine),
+                sum(r["status"] == "not_run" for r in mine))
+        got = (int(float(s["n"])), int(float(s["n_failed"])), int(float(s["n_not_run"])))
+        bad |= got != want
+        what = s.get("metric", s.get("limit"))
+        print(("PASS" if got == want else "FAIL") + f" --merge {name} point {p} {what}: n, n_failed, n_not_run = {got}, from sweep.csv {want}")
+sys.exit(bad)
+PY
 
 "$bin" "${args[@]}" --jobs 2 --out "$work/cut" --resume > "$work/resume.log" 2>&1
 rc=$?
@@ -72,6 +93,47 @@ grep -q "24 runs (24 done, 0 to run)" "$work/again.log" && cmp -s "$work/ref/swe
 rc=$?
 [ $rc -eq 2 ] && grep -q "different sweep" "$work/other.log" && pass "resume with --duration 0.5: exit 2: $(head -1 "$work/other.log")" ||
   failm "resume with another definition: exit $rc: $(cat "$work/other.log")"
+
+# a worker killed on its own: a crashed row, the sweep goes on; --resume runs it again
+"$bin" "${args[@]}" --jobs 1 --out "$work/crash" > "$work/crash.log" 2>&1 &
+pid=$!
+rows="$work/crash/rows/rank0.csv"
+# one worker at a time (--jobs 1): stop the one running (SIGSTOP, so that it
+# cannot finish in between), and if it is stopped (not a zombie already:
+# then try the next one), kill it and wait for its crashed row
+for _ in $(seq 1 2000); do
+  if [ -f "$rows" ] && [ "$(wc -l < "$rows")" -ge 3 ]; then
+    c=$(pgrep -P "$pid" | head -1)
+    if [ -n "$c" ] && kill -STOP "$c" 2> /dev/null && [[ "$(ps -o stat= -p "$c")" == T* ]]; then
+      kill -KILL "$c"
+      for _ in $(seq 1 500); do grep -q ",crashed," "$rows" && break; sleep 0.01; done
+      break
+    fi
+  fi
+  sleep 0.01
+done
+wait "$pid"
+rc=$?
+kr=$(grep ",crashed," "$work/crash/sweep.csv" | cut -d, -f1)
+[ $rc -eq 4 ] && [ "$(echo "$kr" | wc -w)" -eq 1 ] && [ "$(wc -l < "$work/crash/sweep.csv")" -eq 25 ] &&
+  pass "a worker killed by SIGKILL: run $kr crashed, the sweep went on (exit 4, 24 rows)" ||
+  failm "crash: exit $rc, crashed runs '$kr': $(tail -3 "$work/crash.log")"
+grep -q "^$kr,.*,crashed,.*\"worker killed by signal 9 (Killed)\"$" "$work/crash/sweep.csv" &&
+  pass "run $kr: status crashed, message 'worker killed by signal 9 (Killed)'" || failm "crashed row: $(grep ",crashed," "$work/crash/sweep.csv")"
+"$bin" "${args[@]}" --out "$work/crash" --merge > /dev/null 2>&1
+grep -q "^$kr,.*,crashed," "$work/crash/sweep.csv" && pass "--merge keeps the crashed row" || failm "--merge lost the crashed row"
+"$bin" "${args[@]}" --jobs 2 --out "$work/crash" --resume > "$work/crash_resume.log" 2>&1
+grep -q "1 crashed run to run again" "$work/crash_resume.log" && grep -q "24 runs (23 done, 1 to run)" "$work/crash_resume.log" &&
+  [ "$(grep -c "^maglev sweep: run .*/24: " "$work/crash_resume.log")" -eq 1 ] && grep -q "^maglev sweep: run $kr/24: $(awk -F, -v k="$kr" '$1 == k {print $4}' "$work/ref/sweep.csv") " "$work/crash_resume.log" &&
+  pass "--resume after a crash: run $kr computed again (its status of the uninterrupted sweep), only it" || failm "resume after a crash: $(head -3 "$work/crash_resume.log")"
+total=$(cat "$work"/crash/rows/timing*.csv | wc -l)
+uniq=$(cat "$work"/crash/rows/timing*.csv | cut -d, -f1 | sort -u | wc -l)
+[ "$total" -eq 24 ] && [ "$uniq" -eq 24 ] && [ "$(cat "$work"/crash/rows/rank*.csv | wc -l)" -eq 24 ] &&
+  pass "after the resume: 24 rows, 24 timing lines, every run once" || failm "after the resume: $total timing lines, $uniq runs"
+for f in sweep.csv sweep_stats.csv sweep_exceed.csv; do
+  cmp -s "$work/ref/$f" "$work/crash/$f" && pass "crashed + resumed $f = uninterrupted, byte for byte" ||
+    failm "$f differs after the crash and the resume"
+done
 
 # without --resume: a new sweep
 "$bin" sweep "$hp" --seeds 2 --duration 0.1 --out "$work/cut" > /dev/null 2>&1

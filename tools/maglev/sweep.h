@@ -128,7 +128,11 @@ int sw_point_result(const Sweep* S, long k, SwResult* r);
 
 /* ---- sweep_ledger.c */
 /* Prepare DIR (rank 0): create it, compare or write DIR/sweep_def.txt,
- * clear DIR/rows/ (without resume), mark the runs already done (resume;
+ * clear DIR/rows/ (resume 0: a new sweep), mark the runs already done
+ * (resume 1: --resume, which first cuts an incomplete last line, drops the
+ * rows of crashed runs and the timing lines of runs without a row; 2:
+ * --merge, which changes nothing in the ledger, so that it may read the
+ * ledger of a sweep still running: an incomplete last line is skipped);
  * done: nrun flags). Prints the error; returns an exit code. */
 int sw_ledger_prepare(const Sweep* S, int resume, unsigned char* done, long* ndone);
 /* Open this rank's row and timing files (append). */
@@ -141,8 +145,9 @@ int sw_ledger_close(SwLedger* L);
 /* Rank 0 after all ranks closed their files: merge every row file into
  * DIR/sweep.csv in run order (and DIR/sweep_timing.csv), the statistics
  * files, DIR/sweep.h5 with --format hdf5. Returns the exit code of the
- * sweep (worst status of all runs, output errors). */
-int sw_ledger_merge(const Sweep* S, long* nfail);
+ * sweep (worst status of all runs, output errors); nfail: the runs without
+ * a status >= 0, nnotrun: of them, those without a row. */
+int sw_ledger_merge(const Sweep* S, long* nfail, long* nnotrun);
 
 /* ---- sweep_stats.c */
 /* The merged table, as the statistics read it. */
