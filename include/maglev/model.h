@@ -46,6 +46,8 @@ typedef struct mgPointMap {
   int dof[6];             /* generalised coordinate index of each root coordinate, -1 fixed */
   double P[18];           /* (3 x 6) row-major: point displacement = P . u_root */
   double R[18];           /* (3 x 6) row-major: body rotation = R . u_root */
+  int nfree;              /* number of free root coordinates (dof[j] >= 0) */
+  int free[6];            /* (nfree) their indices j, ascending: the columns the kernels visit */
 } mgPointMap;
 
 /* Kinds of output channels. */
@@ -129,6 +131,7 @@ typedef struct mgModelSizes {
   int ncoil;              /* coils of all magnet units */
   int nunitch;            /* magnet and controller unit channels */
   int ndisc;              /* discrete memory of the sampled controllers */
+  int nprev;              /* guideway preview values of the sampled controllers (all points) */
   int nsensor;            /* mass-spring accelerometers */
   int nvehicle, nprofile; /* vehicles, speed-profile points of all vehicles */
   int nline;              /* guideway lines */
@@ -142,6 +145,7 @@ typedef struct mgModelSizes {
   int nlonx;              /* longitudinal states (the last of x, from lon_x) */
   int nprop, nprpt, nexc; /* propulsion units, their thrust points, their excitation magnets */
   int nres, nrespt;       /* resistances, their eddy-current points */
+  int ndist, ndtab;       /* disturbance loads, their table points */
   int nseg, nstop;        /* control centre: speed-limit segments, platform marks */
   int ntab;               /* doubles of the magnets' table parameters */
 } mgModelSizes;
@@ -157,6 +161,7 @@ typedef struct mgModelSizes {
   X(int, body_vehicle, z.nbody, "vehicle of each body")                                           \
   X(int, body_group, z.nbody, "include instance of each body, -1 main file")                      \
   X(int, body_root, z.nbody, "root body of each body, -1 fixed to the track")                     \
+  X(int, body_exact, z.nbody, "1: exact rotations (seed 001 eqs 2, 14-19), mgtRotations")          \
   X(int, root_dof, 6 * z.nbody, "(nbody x 6) coordinate of each root DOF, -1 not free")           \
   X(double, body_T, 36 * z.nbody, "(nbody x 36) row-major 6x6: u_body = T u_root")                \
   X(mgPointMap, body_cg, z.nbody, "map of each body's CG")                                        \
@@ -189,6 +194,18 @@ typedef struct mgModelSizes {
   X(double, contact_c, z.ncontact, "N s/m, normal damping per point")                             \
   X(double, contact_mu, z.ncontact, "Coulomb friction coefficient")                               \
   X(double, contact_vslip, z.ncontact, "m/s, friction regularisation velocity")                   \
+  /* disturbance loads (seed 001 §2.1.3: cross-wind gusts) */                                    \
+  X(mgName, dist_name, z.ndist, "disturbance names")                                              \
+  X(int, dist_body, z.ndist, "body of each disturbance")                                          \
+  X(int, dist_shape, z.ndist, "mgtDistShape")                                                     \
+  X(double, dist_t0, z.ndist, "s, start")                                                         \
+  X(double, dist_T, z.ndist, "s, gust length (cosine) or rise time (step)")                       \
+  X(double, dist_force, 3 * z.ndist, "(ndist x 3) N, peak force at the CG (vehicle axes)")        \
+  X(double, dist_moment, 3 * z.ndist, "(ndist x 3) N m, peak moment (rotational coordinates)")    \
+  X(int, dist_tab0, z.ndist, "first table point of each disturbance")                             \
+  X(int, dist_ntab, z.ndist, "table points of each disturbance")                                  \
+  X(double, dtab_t, z.ndtab, "s, table times")                                                    \
+  X(double, dtab_g, z.ndtab, "table factors")                                                     \
   X(int, cpt_contact, z.ncpt, "contact of each contact point")                                    \
   X(mgPointMap, cpt_map, z.ncpt, "map of each contact point")                                     \
   /* comfort points */                                                                            \
@@ -208,6 +225,7 @@ typedef struct mgModelSizes {
   X(double, mag_lateral, 3 * z.nmag, "(nmag x 3) unit lateral direction")                         \
   X(double, mag_length, z.nmag, "m, magnet length for distributed loads (0: point)")              \
   X(double, mag_lateral_shift, z.nmag, "m, staggered lateral offset")                             \
+  X(int, mag_gap_model, z.nmag, "mgtGapModel: axis projection or gap vector (seed 001 eq. 7)")    \
   X(double, mag_sensor_freq, z.nmag, "Hz, accelerometer natural frequency")                       \
   X(double, mag_sensor_zeta, z.nmag, "accelerometer damping ratio")                               \
   X(int, mag_comp_curve, z.nmag, "1: v^2 kappa removed from the lateral acceleration feedback")   \
@@ -221,6 +239,8 @@ typedef struct mgModelSizes {
   X(int, mag_ch0, z.nmag, "offset of the unit's channels in mgData.unit_chan")                    \
   X(int, mag_disc0, z.nmag, "offset of the unit's discrete memory in mgData.disc")                 \
   X(int, mag_ndisc, z.nmag, "discrete memory of the unit's sampled controller (0: continuous)")    \
+  X(int, mag_prev0, z.nmag, "first guideway preview value of the unit in mgData.preview")           \
+  X(int, mag_nprev, z.nmag, "guideway preview values per point of the unit's controller (0: none)") \
   /* magnet force points */                                                                       \
   X(mgChanName, pt_name, z.nmagpt, "point names")                                                 \
   X(int, pt_mag, z.nmagpt, "unit of each point")                                                  \
