@@ -75,16 +75,23 @@ cmp -s "$work/one/sweep.csv" "$work/cut/sweep.csv" && cmp -s "$work/one/sweep_st
 
 # killed on 2 ranks (SIGTERM to mpirun, as a batch system's time limit
 # does), resumed on 1 process with 2 workers
-setsid "${mpi[@]}" "$bin" "${args[@]}" --out "$work/cut2" > "$work/cut2.log" 2>&1 &
-pid=$!
-for _ in $(seq 1 1000); do
-  [ "$(cat "$work"/cut2/rows/rank*.csv 2> /dev/null | wc -l)" -ge 6 ] && break
-  sleep 0.02
+# (the runs take milliseconds: when the sweep has finished before the
+# SIGTERM reached it, nothing was cut; start it again, up to 5 times)
+for attempt in 1 2 3 4 5; do
+  rm -rf "$work/cut2"
+  setsid "${mpi[@]}" "$bin" "${args[@]}" --out "$work/cut2" > "$work/cut2.log" 2>&1 &
+  pid=$!
+  for _ in $(seq 1 1000); do
+    [ "$(cat "$work"/cut2/rows/rank*.csv 2> /dev/null | wc -l)" -ge 6 ] && break
+    sleep 0.02
+  done
+  kill -TERM -- "-$pid" 2> /dev/null
+  wait "$pid" 2> /dev/null
+  sleep 0.5
+  n=$(cat "$work"/cut2/rows/rank*.csv | wc -l)
+  [ "$n" -lt 20 ] && break
+  echo "note: attempt $attempt: the sweep finished ($n rows) before the SIGTERM"
 done
-kill -TERM -- "-$pid" 2> /dev/null
-wait "$pid" 2> /dev/null
-sleep 0.5
-n=$(cat "$work"/cut2/rows/rank*.csv | wc -l)
 [ "$n" -ge 6 ] && [ "$n" -lt 20 ] && [ ! -e "$work/cut2/sweep.csv" ] && pass "2 ranks killed by SIGTERM after $n of 20 runs, no sweep.csv" ||
   failm "2 ranks killed after $n of 20 runs"
 left=$(pgrep -f -- "--out $work/cut2" | wc -l)
