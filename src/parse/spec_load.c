@@ -16,7 +16,8 @@
 static const char* const top_keys[] = {"parameters",  "include",     "bodies",      "connections",
                                        "magnets",     "contacts",    "vehicles",    "track",
                                        "scenario",    "solver",      "description", "propulsion",
-                                       "resistances", "control_centre", "comfort_points", NULL};
+                                       "resistances", "control_centre", "comfort_points",
+                                       "disturbances", NULL};
 static const char* const include_keys[] = {"file",   "prefix",  "offset", "parameters",
                                            "repeat", "vehicle", NULL};
 
@@ -186,7 +187,8 @@ static int load_file(mgLoad* L, const char* path, const mgParamOverride* ov, int
       mg_load_list(L, mg_ymap_get(root, "contacts"), "contacts", mg_load_contact) ||
       mg_load_list(L, mg_ymap_get(root, "propulsion"), "propulsion", mg_load_propulsion) ||
       mg_load_list(L, mg_ymap_get(root, "resistances"), "resistances", mg_load_resistance) ||
-      mg_load_list(L, mg_ymap_get(root, "comfort_points"), "comfort_points", mg_load_comfort))
+      mg_load_list(L, mg_ymap_get(root, "comfort_points"), "comfort_points", mg_load_comfort) ||
+      mg_load_list(L, mg_ymap_get(root, "disturbances"), "disturbances", mg_load_disturbance))
     goto done;
   rc = 0;
 done:

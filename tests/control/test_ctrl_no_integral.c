@@ -81,7 +81,7 @@ static void test_pid(void) {
   double cur[3], z[3] = {0, 0, 0}, u0[3], u[3];
   memset(kin, 0, sizeof kin);
   for (int k = 0; k < 3; k++) kin[k].gap = mu.S0, cur[k] = mu.i_nom;
-  mgControlInput in = {0, 3, kin, 3, cur, NULL};
+  mgControlInput in = {0, 3, kin, 3, cur, NULL, 0, NULL};
   mc.type->output(&mc, &mu, &in, z, u0, NULL, NULL);
   double g[3][4]; /* kp, kd, ki, ka per coil */
   const double de = 1.37e-6, dv = 2.91e-5, dz = 3.3e-7, da = 1.9e-2;
