@@ -28,6 +28,7 @@ struct mgRecorder {
   int n;
   int* sel;
   double *mn, *mx, *sum2, *tmn, *tmx;
+  double* sum2s; /* sums of (v 2^-600)^2: the rms of channels above 1e154, whose v^2 overflows */
   long rows;
   char* extra;
   int io_error;
@@ -49,10 +50,20 @@ static void rec_free(mgRecorder* r) {
   free(r->mn);
   free(r->mx);
   free(r->sum2);
+  free(r->sum2s);
   free(r->tmn);
   free(r->tmx);
   free(r->extra);
   free(r);
+}
+
+/* the rms of a channel from its sum of squares, or (when v^2 overflowed:
+ * |v| > 1.3e154) from the sum of scaled squares; the squares that underflow
+ * there (|v| < 4e26) add less than 1e-200 of the total */
+#define MG_RMS_SCALE 0x1p-600
+static double rms(double sum2, double sum2s, long rows) {
+  if (isfinite(sum2)) return sqrt(sum2 / (double)rows);
+  return sqrt(sum2s / (double)rows) / MG_RMS_SCALE;
 }
 
 /* the shortest %.15g/%.16g/%.17g of v that reads back as v (the bytes of
@@ -92,11 +103,12 @@ mgRecorder* mg_recorder_open_format(const mgModel* m, const char* dir, unsigned 
   r->mn = malloc(nc * sizeof(double));
   r->mx = malloc(nc * sizeof(double));
   r->sum2 = calloc(nc, sizeof(double));
+  r->sum2s = calloc(nc, sizeof(double));
   r->tmn = calloc(nc, sizeof(double));
   r->tmx = calloc(nc, sizeof(double));
   r->od.lock_fd = -1;
   r->row = malloc(nc * sizeof(double));
-  if (!r->sel || !r->mn || !r->mx || !r->sum2 || !r->tmn || !r->tmx || !r->row) {
+  if (!r->sel || !r->mn || !r->mx || !r->sum2 || !r->sum2s || !r->tmn || !r->tmx || !r->row) {
     snprintf(err, errsz, "%s: out of memory for %d channels", dir, m->nchan);
     rec_free(r);
     return NULL;
@@ -172,6 +184,7 @@ int mg_recorder_sample(const mgModel* m, const mgData* d, void* ctx) {
       r->tmx[i] = d->t;
     }
     r->sum2[i] += v * v;
+    r->sum2s[i] += (v * MG_RMS_SCALE) * (v * MG_RMS_SCALE);
     if (!f) continue;
     if ((size_t)len + MGU_FMT_G17_MAX + 8 >= cap) {
       fwrite(row, 1, (size_t)len, f);
@@ -285,7 +298,7 @@ static void summary_body(FILE* f, const mgRecorder* r, const mgData* d, int stat
     fprintf(f, ", \"max\": ");
     json_num(f, r->rows ? r->mx[i] : NAN);
     fprintf(f, ", \"rms\": ");
-    json_num(f, r->rows ? sqrt(r->sum2[i] / (double)r->rows) : NAN);
+    json_num(f, r->rows ? rms(r->sum2[i], r->sum2s[i], r->rows) : NAN);
     fprintf(f, ", \"t_min\": ");
     json_num(f, r->tmn[i]);
     fprintf(f, ", \"t_max\": ");

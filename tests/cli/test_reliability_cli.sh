@@ -21,6 +21,17 @@ for a in "--rate inf" "--rate nan" "--rate -5" "--duration inf" "--duration nan"
   [ $rc -eq 2 ] && echo "$out" | grep -q -- "$opt" && [ ! -e "$work/nf" ] &&
     pass "run $a: exit 2 naming $opt, nothing written ($out)" || bad "run $a: exit $rc: $out"
 done
+# sweep: the same options refused before any run
+for a in "--rate inf" "--rate nan" "--duration inf" "--duration nan"; do
+  out=$("$bin" sweep "$S" --vary kp=3.7e6,3.8e6 $a --out "$work/sw" 2>&1); rc=$?
+  opt=${a%% *}
+  [ $rc -eq 2 ] && echo "$out" | grep -q -- "$opt" && [ ! -e "$work/sw" ] &&
+    pass "sweep $a: exit 2 naming $opt, nothing written ($out)" || bad "sweep $a: exit $rc: $out"
+done
+# --duration 1e300 (the trial: exit 4 after a CVODE failure at t = 0): refused by the row budget
+out=$("$bin" run "$S" --duration 1e300 --out "$work/nf" 2>&1); rc=$?
+[ $rc -eq 2 ] && echo "$out" | grep -q "MG_LIMIT_ROWS" && [ ! -e "$work/nf" ] &&
+  pass "run --duration 1e300: exit 2 ($out)" || bad "run --duration 1e300: exit $rc: $out"
 # the library's own check of the options: rows (1e9 > MG_LIMIT_ROWS) and a
 # checkpoint interval shorter than the output interval
 out=$("$bin" run "$S" --rate 1e9 --out "$work/nf" 2>&1); rc=$?
@@ -61,6 +72,24 @@ out=$("$bin" check /dev/zero 2>&1); rc=$?
 out=$("$bin" check "$R/hangs/hang_irr_file_devzero.yaml" 2>&1); rc=$?
 [ $rc -eq 3 ] && pass "a PSD table from /dev/zero: exit 3 ($out)" || bad "table /dev/zero: exit $rc: $out"
 
+# the trial's speed_huge_run: finite channels above 1e154 (v^2 overflows) have a
+# finite rms in summary.json, against the closed forms: vehicle.v = v, and
+# vehicle.s = v t at t_k = k / 2000 s, k = 0..20: rms = v / 2000 sqrt(2870 / 21)
+sed 's/speed: {mode: zero}/speed: {mode: constant, v: 2.385e300}/' "$S" > "$work/fast.yaml"
+"$bin" run "$work/fast.yaml" --duration 0.01 --out "$work/fast" > "$work/fast.log" 2>&1
+python3 - "$work/fast/summary.json" <<'PY' && pass "rms of channels near 1e300 finite and exact" || bad "rms near 1e300"
+import json, math, sys
+c = json.load(open(sys.argv[1]))["channels"]
+v = 2.385e300
+ok = True
+for name, val, ref in (("vehicle.v", c["vehicle.v"]["rms"], v),
+                       ("vehicle.s", c["vehicle.s"]["rms"], v / 2000 * math.sqrt(2870 / 21))):
+    good = val is not None and abs(val - ref) <= 1e-9 * ref
+    print(f"{'PASS' if good else 'FAIL'} {name} rms = {val} ref {ref:.10g} rel tol 1e-9")
+    ok = ok and good
+sys.exit(0 if ok else 1)
+PY
+
 # numerical faults: each with its own status, the time, the element and the cause
 # a gap driven to zero (Uv = 100 < Uv* = 226.7, no skids): levitation_lost, not a CVODE failure
 "$bin" run "$src/models/um/magnet_1dof.yaml" --set Uv=100 --out "$work/lev" > "$work/lev.log" 2>&1
@@ -90,8 +119,27 @@ msg=$(grep -o '"message": "[^"]*"' "$work/sf/summary.json")
 [ $rc -eq 4 ] && grep -q '"status": "solver_failure"' "$work/sf/summary.json" &&
   echo "$msg" | grep -qE 't = [0-9.e+-]+ s: mass\.(z|vz): CVODE: ' &&
   pass "solver failure names the state: ($msg)" || bad "solver failure: exit $rc: $msg"
+# the README's unstable example as printed there (the trial's ran ok in its
+# default 4 s): levitation_lost at t = 3.24 s, exit 4
+"$bin" run "$src/models/um/bogie_6dof.yaml" --set Ul_v=200 --set contacts_on=0 --out "$work/readme" \
+  > "$work/readme.log" 2>&1
+rc=$?
+msg=$(grep -o '"message": "[^"]*"' "$work/readme/summary.json")
+grep -q 'Ul_v=200 --set contacts_on=0 .*levitation_lost at t = 3.24 s, exit 4' "$src/README.md" &&
+  [ $rc -eq 4 ] && echo "$msg" | grep -qE 't = 3\.24[0-9]* s: LMagnet_' &&
+  pass "README's unstable example: exit 4, levitation_lost ($msg)" || bad "README example: exit $rc: $msg"
+# docs/cli.md's eigen-analysis limit is the code's (the trial: 2000 documented, 600 used):
+# 301 bodies with one dof each = 602 states, skipped with the limit named
+printf 'bodies:\n  - repeat: {count: 301, index: i}\n    name: "b{i}"\n    mass: 2.385\n    inertia: [1, 1, 1]\n    dof: [z]\nscenario: {duration: 1}\n' \
+  > "$work/big.yaml"
+out=$("$bin" check "$work/big.yaml" 2>&1 | grep "linear analysis")
+lim=$(echo "$out" | grep -o '> [0-9]*' | grep -o '[0-9]*')
+[ -n "$lim" ] && echo "$out" | grep -q "602 states > $lim" &&
+  grep -q "more than $lim states" "$src/docs/cli.md" &&
+  pass "check skips the eigen-analysis above $lim states, as docs/cli.md says ($out)" ||
+  bad "eigen-analysis limit: '$out' vs docs/cli.md"
 # every row written by the failed runs is complete and finite
-for d in lev td nf2 sf; do
+for d in lev td nf2 sf readme; do
   python3 - "$work/$d/timeseries.csv" <<'PY' && pass "$d: rows complete and finite" || bad "$d rows"
 import sys, math
 rows = open(sys.argv[1]).read().split("\n")

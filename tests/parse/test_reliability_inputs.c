@@ -116,6 +116,48 @@ int main(void) {
   check_abs("floor_many: mass = 40 floor(60)", m ? m->body_mass[0] : NAN, 2400.0, 0.0);
   mg_model_free(m);
 
+  /* the trial's repeat_1e6: 10^6 bodies took an hour (a linear scan per
+   * name); the limit is now 10^5 instances in total, and a repeat at the
+   * limit loads and compiles (hashed names); one more is refused */
+  const char* rep = MG_BINARY_DIR "/reliability_repeat.yaml";
+  write_file(rep, "bodies:\n  - repeat: {count: 100000, index: i}\n    name: \"b{i}\"\n"
+                  "    mass: 2.385 + i\n    dof: none\nscenario: {duration: 1}\n");
+  rc = load(rep, err, sizeof(err), &m);
+  if (rc) printf("load failed: %s\n", err);
+  check_int("repeat of 10^5 bodies: bodies compiled", m ? m->z.nbody : -1, 100000);
+  /* the index runs from 1 (docs/model-format.md): the last body is i = 10^5 */
+  check_abs("repeat of 10^5 bodies: mass of the last = 2.385 + 10^5", m ? m->body_mass[99999] : NAN,
+            2.385 + 100000, 1e-9);
+  mg_model_free(m);
+  write_file(rep, "bodies:\n  - repeat: {count: 100001, index: i}\n    name: \"b{i}\"\n"
+                  "    mass: 2.385\n    dof: none\nscenario: {duration: 1}\n");
+  rc = load(rep, err, sizeof(err), &m);
+  mg_model_free(m);
+  strip(err, MG_BINARY_DIR "/");
+  printf("10^5 + 1 bodies: %s\n", err);
+  check_true("repeat of 10^5 + 1 bodies refused at the count",
+             rc != 0 && strstr(err, "reliability_repeat.yaml:2:21: count: too large (got 100001, max 100000)"));
+  remove(rep);
+
+  /* the trial's spans_many: 10^6 spans (a node grown one item at a time
+   * was quadratic): refused at the key, quickly */
+  const char* sp = MG_BINARY_DIR "/reliability_spans.yaml";
+  FILE* fs = fopen(sp, "w");
+  if (fs) {
+    fputs("track:\n  structure:\n    type: modal_spans\n    modes: 20\n    EI: 8.323e9\n"
+          "    mass: 2303\n    spans: [24.768", fs);
+    for (int i = 1; i < 1000000; i++) fputs(", 24.768", fs);
+    fputs("]\nbodies: [{name: b, mass: 1, dof: none}]\nscenario: {duration: 1}\n", fs);
+    fclose(fs);
+  }
+  rc = load(sp, err, sizeof(err), &m);
+  mg_model_free(m);
+  strip(err, MG_BINARY_DIR "/");
+  printf("10^6 spans: %s\n", err);
+  check_true("10^6 spans refused at the key",
+             rc != 0 && strstr(err, "reliability_spans.yaml:7:12: spans: at most 64 spans"));
+  remove(sp);
+
   /* 10^5 parameters (O(n^2) duplicate-key and lookup scans before) and a
    * chain of 20 000 parameters defined in reverse order (O(n^2) passes) */
   char* text = malloc(8u << 20);
