@@ -220,8 +220,8 @@ endif()
 if(MAGLEV_BUILD_BENCH)
   add_subdirectory(bench)
 endif()
-if(MAGLEV_FUZZ)
-  add_subdirectory(fuzz)
+if(MAGLEV_FUZZ OR MAGLEV_BUILD_TESTS)
+  add_subdirectory(fuzz) # the fuzzers, or the replays of their findings
 endif()
 # line and branch coverage of src/ by the test suite (docs/reliability.md):
 # cmake -DMAGLEV_COVERAGE=ON, then `cmake --build B --target coverage`

@@ -1,23 +1,24 @@
 #!/usr/bin/env bash
 # libFuzzer campaigns over the readers (docs/reliability.md, "Fuzzing").
 #
-#   scripts/fuzz.sh [--seconds N | --runs N] [--harness NAME]... [--build DIR]
+#   scripts/fuzz.sh [--seconds N] [--runs N] [--harness NAME]... [--build DIR]
 #
 # Builds fuzz/fuzz_*.c with clang (-fsanitize=fuzzer,address,undefined; the
 # library with fuzzer-no-link), seeds one corpus per harness from models/,
 # tests/data and the trial's inputs, and runs the harnesses one after the
 # other (the machine is shared: one fuzzer process at a time) for N seconds
 # each (default 60: the bounded run for CI) or N executions each (the long
-# run: --runs 1000000). The corpora grow in BUILD/corpus/ across campaigns;
+# run: --runs 1000000; with both, whichever comes first). The corpora grow in BUILD/corpus/ across campaigns;
 # a crash, timeout, leak or out-of-memory input lands in BUILD/artifacts/ and
-# makes the script exit 1 (turn it into a test: tests/data/reliability/).
+# makes the script exit 1 (turn it into a test: copy it to
+# tests/data/fuzz/HARNESS/, which ctest replays as fuzz.replay_HARNESS).
 # Prints one line per harness (executions, exec/s, coverage, corpus,
 # findings) and appends it to BUILD/fuzz-results.md. Without clang and
 # libFuzzer the script says so and exits 0, so CI can call it unconditionally.
 set -uo pipefail
 src="$(cd "$(dirname "$0")/.." && pwd)"
 build="$src/build-fuzz"
-seconds=60 runs="" harnesses=()
+seconds="" runs="" harnesses=()
 all=(fuzz_model fuzz_irregularity fuzz_geometry fuzz_table fuzz_expr)
 while [ $# -gt 0 ]; do
   case "$1" in
@@ -69,6 +70,10 @@ mkdir -p "$build/seeds/fuzz_expr"
 printf 'm = 2385.0\nkp = 3.7e6\nzeta = 0.05\n2*zeta*sqrt(kp*m)\n' > "$build/seeds/fuzz_expr/cp"
 printf 'L = 24.768\nn = 3\nmod(floor(L*n), 7) + max(1, 2, n) - atan2(L, n)^2\n' > "$build/seeds/fuzz_expr/funcs"
 printf 'a = 1e-3\nb = -a\nstep(b) + (a < b) + pow(a, 0.5) + log10(1/a)\n' > "$build/seeds/fuzz_expr/misc"
+# and every input a campaign ever found (the regressions)
+for h in "${all[@]}"; do
+  [ -d "$src/tests/data/fuzz/$h" ] && seed "$h" "$src"/tests/data/fuzz/"$h"/*
+done
 
 status=0
 results="$build/fuzz-results.md"
@@ -78,11 +83,15 @@ results="$build/fuzz-results.md"
 for h in "${harnesses[@]}"; do
   corpus="$build/corpus/$h" art="$build/artifacts/$h"
   mkdir -p "$corpus" "$art"
-  budget=$([ -n "$runs" ] && echo "-runs=$runs" || echo "-max_total_time=$seconds")
+  budget=""
+  [ -n "$runs" ] && budget="-runs=$runs"
+  [ -n "$seconds" ] && budget="$budget -max_total_time=$seconds"
+  [ -z "$budget" ] && budget="-max_total_time=60"
+  budget=${budget# }
   before=$(ls "$art" | wc -l)
   # one process (no -jobs/-fork): the machine is shared
   ASAN_OPTIONS=detect_leaks=1:allocator_may_return_null=1 UBSAN_OPTIONS=print_stacktrace=1 \
-    nice -n 10 "$build/fuzz/$h" "$budget" -timeout=10 -rss_limit_mb=2048 -max_len=16384 \
+    nice -n 10 "$build/fuzz/$h" $budget -timeout=10 -rss_limit_mb=2048 -max_len=16384 \
       -dict="$src/fuzz/maglev.dict" -artifact_prefix="$art/" -print_final_stats=1 \
       "$corpus" "$build/seeds/$h" > "$build/$h.log" 2>&1
   rc=$?
@@ -92,7 +101,7 @@ for h in "${harnesses[@]}"; do
   ncorp=$(ls "$corpus" | wc -l)
   new=$(( $(ls "$art" | wc -l) - before ))
   kinds=$(for k in crash timeout leak oom; do ls "$art" | grep -c "^$k-"; done | paste -sd/)
-  line="| $(date -u +%F) | $h | ${budget#-} | ${ex:-?} | ${eps:-?} | ${cov:-?} | $ncorp | $kinds |"
+  line="| $(date -u +%F) | $h | $(echo "$budget" | sed 's/^-//; s/ -/, /') | ${ex:-?} | ${eps:-?} | ${cov:-?} | $ncorp | $kinds |"
   echo "$line" | tee -a "$results"
   if [ $rc -ne 0 ] || [ $new -gt 0 ]; then
     echo "fuzz.sh: $h: exit $rc, $new new finding(s) in $art (log $build/$h.log):"

@@ -404,7 +404,7 @@ int mg_bind_at(mgLoad* L, const mgYNode* node, const char* text, const char* key
   b.col = where ? where->col : 0;
   b.key = intern_c(L, key ? key : "value");
   b.use0 = B->nu;
-  if (p && mg_bind_add_uses(B, R->pu + p->u0, p->nu) < 0) return R->oom = 1, 0;
+  if (p && mg_bind_add_uses(B, R->pu ? R->pu + p->u0 : NULL, p->nu) < 0) return R->oom = 1, 0;
   if (mg_bind_add_uses(B, ref, nref) < 0) return R->oom = 1, 0;
   b.nuse = B->nu - b.use0;
   int k = mg_bind_add(B, &b);
@@ -589,11 +589,12 @@ int mg_bind_param(mgLoad* L, int gid, const char* prefix, const char* base, doub
   p->suse = -1;
   p->file = file ? intern(L, file) : -1;
   p->line = line, p->col = col;
-  const mgBindUse* src = R->pu + u0;
+  /* (no uses recorded yet: pu is NULL, and NULL + 0 is undefined) */
+  const mgBindUse* src = R->pu ? R->pu + u0 : NULL;
   if (pend >= 0) {
     Pend* pp = &R->pend[pend];
     pp->bind = -2;
-    src = R->pu + pp->u0;
+    src = R->pu ? R->pu + pp->u0 : NULL;
     nu = pp->nu;
     p->text = intern(L, pp->node->str ? pp->node->str : "0");
   } else {
