@@ -39,7 +39,10 @@ if(MAGLEV_FUZZ)
   add_link_options(-fsanitize=address,undefined)
 endif()
 if(MAGLEV_COVERAGE)
-  add_compile_options(--coverage -O0)
+  # atomic counters: the multithreaded tests would otherwise race on them
+  # (gcov then reports negative branch counts that gcovr cannot read)
+  add_compile_options(--coverage -O0 -fprofile-update=atomic)
+  add_compile_definitions(MAGLEV_GCOV) # src/io/plot.c: the drawing child's counters
   add_link_options(--coverage)
 endif()
 
@@ -192,6 +195,10 @@ install(DIRECTORY include/maglev DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 install(EXPORT maglevTargets NAMESPACE maglev:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/maglev)
 configure_file(cmake/maglevConfig.cmake.in ${CMAKE_CURRENT_BINARY_DIR}/maglevConfig.cmake @ONLY)
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/maglevConfig.cmake DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/maglev)
+# a coverage build's library needs gcov's runtime in the programs linking it
+if(MAGLEV_COVERAGE)
+  string(APPEND MAGLEV_PC_LIBS_EXTRA " -lgcov")
+endif()
 file(RELATIVE_PATH MAGLEV_PC_REL /p/${CMAKE_INSTALL_LIBDIR}/pkgconfig /p)
 configure_file(cmake/maglev.pc.in ${CMAKE_CURRENT_BINARY_DIR}/maglev.pc @ONLY)
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/maglev.pc DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)

@@ -35,6 +35,16 @@
 #define CHAR_MM 3.2      /* character height, mm */
 
 /* ---- the drawing child: its messages go to fd 2, which is the pipe */
+
+/* the child's end: _exit (no atexit handler of the parent runs twice); a
+ * coverage build first writes the child's counters (gcov writes them at
+ * exit, which _exit skips) */
+#ifdef MAGLEV_GCOV
+void __gcov_dump(void);
+#define CHILD_END(code) (__gcov_dump(), _exit(code))
+#else
+#define CHILD_END(code) _exit(code)
+#endif
 static void child_abort(PLCHAR_VECTOR msg) {
   if (msg) {
     ssize_t r = write(2, msg, strlen(msg));
@@ -47,7 +57,7 @@ static void child_abort(PLCHAR_VECTOR msg) {
  * would call exit() and run the parent's atexit handlers) */
 static int child_exit(PLCHAR_VECTOR msg) {
   child_abort(msg);
-  _exit(3);
+  CHILD_END(3);
   return 1;
 }
 
@@ -288,7 +298,7 @@ int mg_plot_write_panels(const char* path, const char* title, int npanel, const 
     close(pfd[0]);
     dup2(pfd[1], 2);
     draw_page(tmp, dev, title, npanel, panel, rg, bx, by);
-    _exit(0);
+    CHILD_END(0);
   }
   close(pfd[1]);
   char msg[1024];

@@ -3,7 +3,9 @@
  * sweep over Uv crosses into the right half-plane at Uv*; branch matching
  * through a crossing of two real branches; CSV output. */
 #include <math.h>
+#include <stdio.h>
 #include <stdlib.h>
+#include <string.h>
 
 #include "check.h"
 #include "maglev/linear.h"
@@ -174,6 +176,36 @@ static void test_branch_crossing(void) {
   double pc = 0;
   mg_rootlocus_crossing(rl, build_cross, NULL, 1e-9, &found, &pc, NULL);
   check_true("stable everywhere (max Re = 0 only at p = 0): no crossing", !found);
+  /* the plot (SVG): written, with the legend of the end values; refused
+   * without a sweep, and an unwritable path is an error with its reason */
+  char err[512] = "";
+  const char* svg = MG_BINARY_DIR "/tests/test_rootlocus_cross.svg";
+  remove(svg);
+  int rc = mg_rootlocus_plot(rl, svg, "two crossing branches", err, sizeof(err));
+  check_status("plot: written", rc, MG_OK);
+  FILE* f = fopen(svg, "r");
+  static char text[1 << 20];
+  size_t nt = f ? fread(text, 1, sizeof(text) - 1, f) : 0;
+  if (f) fclose(f);
+  text[nt] = 0;
+  /* PLplot strokes its text; the branches are the polylines through every
+   * sweep point (41 vertices each) */
+  int nbranch = 0;
+  for (const char* q = strstr(text, "points=\""); q; q = strstr(q + 1, "points=\"")) {
+    int nv = 0;
+    for (const char* c = q + 8; *c && *c != '"'; c++) nv += *c == ',';
+    nbranch += nv == npts;
+  }
+  check_true("plot: a complete SVG", strstr(text, "<svg") && strstr(text, "</svg>"));
+  check_int("plot: polylines through all 41 sweep points (one per branch)", nbranch, 2);
+  rc = mg_rootlocus_plot(rl, MG_BINARY_DIR "/no_such_dir/locus.svg", NULL, err, sizeof(err));
+  printf("INFO unwritable plot: %s\n", err);
+  check_true("plot into a missing directory: MG_ERR_IO with the reason",
+             rc == MG_ERR_IO && strstr(err, "no_such_dir"));
+  rl->nfilled = 0;
+  rc = mg_rootlocus_plot(rl, svg, NULL, err, sizeof(err));
+  check_true("plot without a sweep: MG_ERR_INPUT, 'no root locus to plot'",
+             rc == MG_ERR_INPUT && strstr(err, "no root locus to plot"));
   mg_rootlocus_free(rl);
 }
 
